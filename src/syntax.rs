@@ -1,0 +1,16 @@
+//! Syntax: source text → a spanned AST.
+//!
+//! Owns: the grammar (`grammar/odelab.pest`), the AST, spans and syntax
+//! errors. pest's types never leave this module. It must not know about
+//! values, the interpreter or the algebra: they read the AST it produces.
+
+pub mod ast;
+mod error;
+mod parser;
+mod precheck;
+pub mod pretty;
+mod span;
+
+pub use error::SyntaxError;
+pub use parser::parse_program;
+pub use span::{LineIndex, Span, Spanned};
