@@ -1,6 +1,27 @@
 //! odelab: a symbolic + numeric teaching engine for differential equations
-//! in mechanical vibrations.
+//! in mechanical vibrations, with a MATLAB-like language.
+//!
+//! The pipeline, left to right:
+//!
+//! ```text
+//! text ──syntax──▶ AST (spans) ──lang::compile──▶ slots + resolved calls ──lang::interp──▶ values ──display──▶ text
+//!                      │                                                        │
+//!                      └─(later) cas::lower ──▶ Expr ──ode──▶ closed form       └─ diag renders errors with a caret
+//! ```
+//!
+//! Layers (each uses only those before it):
+//! - [`syntax`]: text → spanned AST. Architecture invariant: pest's types
+//!   never leave `syntax`; precedence lives in one Pratt table.
+//! - [`diag`]: renders errors. Architecture invariant: the only place that
+//!   turns an error into terminal text.
+//! - [`lang`]: values, compiler, interpreter, builtins. Architecture
+//!   invariant: names are resolved to slots once, before running; nothing a
+//!   user types may panic — errors are values with spans.
+//! - `cli`, `repl` (in the binary): options, exit codes, no mathematics.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod syntax;
+pub mod diag;
+pub mod lang;
+pub mod session;

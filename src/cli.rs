@@ -1,0 +1,152 @@
+//! Command-line options and the non-interactive front ends: `run`, `-e`,
+//! and a script on standard input.
+//!
+//! Owns: option parsing (clap), which files a `run` covers, and the exit
+//! code of each outcome. It must do no mathematics: it calls
+//! `odelab::session` and prints what `diag` rendered.
+
+use std::io::{IsTerminal, Read, Write};
+use std::path::{Path, PathBuf};
+
+use clap::{Parser, Subcommand};
+use odelab::lang::Interp;
+use odelab::session;
+
+/// Exit code: everything ran.
+pub const EXIT_OK: u8 = 0;
+/// Exit code: a script raised an error (or a check failed).
+pub const EXIT_FAILED: u8 = 1;
+/// Exit code: the command line itself was wrong.
+pub const EXIT_USAGE: u8 = 2;
+
+#[derive(Parser)]
+#[command(name = "odelab", version, about = "A symbolic + numeric teaching engine for differential equations in mechanical vibrations")]
+struct Cli {
+    /// Run CODE and print like the REPL.
+    #[arg(short = 'e', long = "eval", value_name = "CODE")]
+    eval: Option<String>,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run lesson scripts (files, or every .m file in a directory).
+    Run {
+        /// Scripts or directories.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        /// Where figures are written.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+}
+
+/// Entry point of the worker thread.
+pub fn main() -> u8 {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { EXIT_USAGE } else { EXIT_OK };
+        }
+    };
+    install_interrupt_handler();
+    if let Some(code) = cli.eval {
+        return run_text(&code, "<-e>");
+    }
+    match cli.command {
+        Some(Command::Run { paths, out }) => run_paths(&paths, &out),
+        None => {
+            if std::io::stdin().is_terminal() {
+                crate::repl::run()
+            } else {
+                let mut src = String::new();
+                if std::io::stdin().read_to_string(&mut src).is_err() {
+                    eprintln!("odelab: standard input is not valid UTF-8 text");
+                    return EXIT_USAGE;
+                }
+                run_text(&src, "<stdin>")
+            }
+        }
+    }
+}
+
+fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        odelab::lang::interp::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed);
+    });
+}
+
+fn stdout_interp() -> Interp {
+    Interp::new(Box::new(std::io::BufWriter::new(std::io::stdout())))
+}
+
+fn run_text(src: &str, name: &str) -> u8 {
+    let mut interp = stdout_interp();
+    let result = session::run_and_render(&mut interp, src, name);
+    let _ = interp.ctx.out.flush();
+    match result {
+        Ok(()) => EXIT_OK,
+        Err(report) => {
+            eprint!("{report}");
+            EXIT_FAILED
+        }
+    }
+}
+
+/// The scripts a `run` covers: files as given, directories' `.m` files sorted.
+fn scripts(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+    let mut out = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let mut found: Vec<PathBuf> = std::fs::read_dir(p)
+                .map_err(|e| format!("cannot read directory {}: {e}", p.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|f| f.extension().is_some_and(|x| x == "m"))
+                .collect();
+            found.sort();
+            out.extend(found);
+        } else if p.is_file() {
+            out.push(p.clone());
+        } else {
+            return Err(format!("no such file or directory: {}", p.display()));
+        }
+    }
+    Ok(out)
+}
+
+fn run_paths(paths: &[PathBuf], _out: &Path) -> u8 {
+    let files = match scripts(paths) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("odelab: {e}");
+            return EXIT_USAGE;
+        }
+    };
+    let mut failed = Vec::new();
+    for file in &files {
+        let name = file.display().to_string();
+        let src = match std::fs::read_to_string(file) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("odelab: cannot read {name}: {e}");
+                failed.push(name);
+                continue;
+            }
+        };
+        let mut interp = stdout_interp();
+        if let Err(report) = session::run_and_render(&mut interp, &src, &name) {
+            let _ = interp.ctx.out.flush();
+            eprint!("{report}");
+            failed.push(name);
+        }
+        let _ = interp.ctx.out.flush();
+    }
+    if failed.is_empty() {
+        EXIT_OK
+    } else {
+        eprintln!("odelab: {} of {} scripts failed: {}", failed.len(), files.len(), failed.join(", "));
+        EXIT_FAILED
+    }
+}

@@ -1,0 +1,101 @@
+//! Rendering errors for people: the message, `file:line:col`, the source
+//! line and a caret under the problem.
+//!
+//! Owns: the one place errors become terminal text (and, for front ends
+//! that want it, a JSON object). It is written by hand rather than with a
+//! diagnostics crate because the output is part of golden lesson
+//! transcripts and must be plain, stable text with no colour codes. It must
+//! not decide what is an error.
+
+use crate::lang::EvalError;
+use crate::syntax::{LineIndex, Span, SyntaxError};
+
+/// Any error a script can end with.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// The text could not be parsed.
+    #[error("{0}")]
+    Syntax(#[from] SyntaxError),
+    /// Running it failed.
+    #[error("{0}")]
+    Eval(#[from] EvalError),
+}
+
+impl Error {
+    /// Where the error points, when known.
+    pub fn span(&self) -> Option<Span> {
+        match self {
+            Error::Syntax(e) => Some(e.span),
+            Error::Eval(e) => e.span,
+        }
+    }
+
+    /// The sentence for the user.
+    pub fn message(&self) -> String {
+        match self {
+            Error::Syntax(e) => format!("parse error: {}", e.message),
+            Error::Eval(e) => e.to_string(),
+        }
+    }
+}
+
+/// Render an error with its location and a caret line.
+pub fn render(error: &Error, src: &str, file: &str) -> String {
+    let mut out = format!("error: {}\n", error.message());
+    let Some(span) = error.span() else {
+        return out;
+    };
+    let lines = LineIndex::new(src);
+    let start = (span.start as usize).min(src.len());
+    let end = (span.end as usize).clamp(start, src.len());
+    let (line, col) = lines.line_col(start);
+    let text = lines.line_text(line);
+    let gutter = line.to_string().len();
+    out.push_str(&format!("{:gutter$}--> {file}:{line}:{col}\n", ""));
+    out.push_str(&format!("{:gutter$} |\n", ""));
+    out.push_str(&format!("{line} | {}\n", text.replace('\t', " ")));
+    let (end_line, end_col) = lines.line_col(end);
+    let width = if end_line == line {
+        end_col.saturating_sub(col).max(1)
+    } else {
+        text.chars().count().saturating_sub(col - 1).max(1)
+    };
+    out.push_str(&format!(
+        "{:gutter$} | {}{}\n",
+        "",
+        " ".repeat(col - 1),
+        "^".repeat(width.min(200))
+    ));
+    out
+}
+
+/// The error as one JSON object: `{"message", "line", "column"}`.
+pub fn render_json(error: &Error, src: &str) -> String {
+    let (line, col) = match error.span() {
+        Some(s) => LineIndex::new(src).line_col(s.start as usize),
+        None => (0, 0),
+    };
+    format!(
+        "{{\"message\":{},\"line\":{line},\"column\":{col}}}",
+        json_string(&error.message())
+    )
+}
+
+/// A JSON string literal.
+pub fn json_string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}

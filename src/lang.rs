@@ -1,0 +1,22 @@
+//! The odelab language: values, the compiler from AST to executable form,
+//! the interpreter and the builtins.
+//!
+//! Owns: everything that runs user code. It must not parse text itself
+//! (that is `syntax`) or render errors (that is `diag`).
+
+pub mod array;
+pub mod builtins;
+pub mod compile;
+pub mod args;
+pub mod concat;
+pub mod display;
+pub mod error;
+pub mod function;
+pub mod index;
+pub mod interp;
+pub mod ops;
+pub mod value;
+
+pub use error::{ErrorKind, EvalError};
+pub use interp::Interp;
+pub use value::Value;

@@ -1,0 +1,278 @@
+//! Builtins that make arrays and constants: `zeros`, `ones`, `eye`,
+//! `linspace`, `rand`, `repmat`, `reshape`, `pi`, `Inf`, `i`, ...
+//!
+//! Owns: construction. Random numbers come from a seedable xorshift64*
+//! generator (`rng(seed)`); they are reproducible, not MATLAB's stream.
+
+use std::rc::Rc;
+
+use num_complex::Complex64;
+
+use super::super::args::{dims_args, f64_arg};
+use super::super::array::{Array, NumClass};
+use super::super::error::{invalid, EvalResult};
+use super::super::interp::Ctx;
+use super::super::value::{CellArray, Struct, Value};
+use super::{pure, Builtin, Outputs, VARIADIC};
+
+pub const BUILTINS: &[Builtin] = &[
+    pure("zeros", 0, VARIADIC, "zeros(n), zeros(r, c): an array of zeros", zeros),
+    pure("ones", 0, VARIADIC, "ones(n), ones(r, c): an array of ones", ones),
+    pure("eye", 0, VARIADIC, "eye(n), eye(r, c): the identity matrix", eye),
+    pure("linspace", 2, 3, "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)", linspace),
+    pure("rand", 0, VARIADIC, "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng", rand),
+    pure("randn", 0, VARIADIC, "randn(n), randn(r, c): standard normal random numbers; seed with rng", randn),
+    pure("rng", 0, 2, "rng(seed): seed the random number generator", rng),
+    pure("repmat", 2, 3, "repmat(A, m, n): tile A m-by-n times", repmat),
+    pure("reshape", 2, VARIADIC, "reshape(A, r, c): the same elements in another shape (column-major)", reshape),
+    pure("pi", 0, 0, "pi: 3.14159...", |_, _, _| Ok(Value::Num(std::f64::consts::PI).into())),
+    pure("Inf", 0, VARIADIC, "Inf: positive infinity", |_, a, _| filled(a, f64::INFINITY, "Inf")),
+    pure("inf", 0, VARIADIC, "inf: positive infinity", |_, a, _| filled(a, f64::INFINITY, "inf")),
+    pure("NaN", 0, VARIADIC, "NaN: not a number", |_, a, _| filled(a, f64::NAN, "NaN")),
+    pure("nan", 0, VARIADIC, "nan: not a number", |_, a, _| filled(a, f64::NAN, "nan")),
+    pure("eps", 0, 1, "eps: 2^-52, the spacing of doubles at 1; eps(x): the spacing at x", eps),
+    pure("realmax", 0, 0, "realmax: the largest finite double", |_, _, _| Ok(Value::Num(f64::MAX).into())),
+    pure("realmin", 0, 0, "realmin: the smallest positive normal double", |_, _, _| Ok(Value::Num(f64::MIN_POSITIVE).into())),
+    pure("intmax", 0, 1, "intmax: the largest int32 value (2147483647)", |_, _, _| Ok(Value::Num(2147483647.0).into())),
+    pure("intmin", 0, 1, "intmin: the smallest int32 value", |_, _, _| Ok(Value::Num(-2147483648.0).into())),
+    pure("true", 0, VARIADIC, "true: logical 1", |_, a, _| logical_filled(a, true)),
+    pure("false", 0, VARIADIC, "false: logical 0", |_, a, _| logical_filled(a, false)),
+    pure("i", 0, 0, "i: the imaginary unit", |_, _, _| Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())),
+    pure("j", 0, 0, "j: the imaginary unit", |_, _, _| Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())),
+    pure("cell", 0, VARIADIC, "cell(n), cell(r, c): a cell array of empty matrices", cell),
+    pure("struct", 0, VARIADIC, "struct('a', 1, 'b', 2): a struct with those fields", make_struct),
+    pure("colon", 2, 3, "colon(a, b), colon(a, s, b): the range a:s:b", colon),
+];
+
+fn filled(args: &[Value], v: f64, name: &str) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, name)?;
+    Ok(Value::from_array(Array::new(r, c, vec![v; r * c])).into())
+}
+
+fn logical_filled(args: &[Value], v: bool) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, "true")?;
+    Ok(Value::from_array(Array::logical(r, c, vec![v; r * c])).into())
+}
+
+fn zeros(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    filled(args, 0.0, "zeros")
+}
+
+fn ones(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    filled(args, 1.0, "ones")
+}
+
+fn eye(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, "eye")?;
+    let mut a = Array::zeros(r, c);
+    for k in 0..r.min(c) {
+        a.re_mut()[k * r + k] = 1.0;
+    }
+    Ok(Value::from_array(a).into())
+}
+
+fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let a = f64_arg(args, 0, "linspace")?;
+    let b = f64_arg(args, 1, "linspace")?;
+    let n = match args.get(2) {
+        Some(v) => v.to_f64("linspace: n")?.floor().max(1.0),
+        None => 100.0,
+    };
+    if n > super::super::index::MAX_ELEMENTS as f64 {
+        return Err(invalid("linspace: too many points"));
+    }
+    let n = n as usize;
+    let data: Vec<f64> = (0..n)
+        .map(|k| {
+            if n == 1 {
+                b
+            } else if k == n - 1 {
+                b
+            } else {
+                a + (b - a) * k as f64 / (n - 1) as f64
+            }
+        })
+        .collect();
+    Ok(Value::row(data).into())
+}
+
+/// xorshift64*: small, fast, and good enough for teaching examples.
+fn next_u64(ctx: &mut Ctx) -> u64 {
+    let mut x = ctx.rng_state;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    ctx.rng_state = x;
+    x.wrapping_mul(0x2545_f491_4f6c_dd1d)
+}
+
+fn uniform(ctx: &mut Ctx) -> f64 {
+    // 53 random bits, never exactly 0.
+    ((next_u64(ctx) >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+}
+
+fn rand(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, "rand")?;
+    let data = (0..r * c).map(|_| uniform(ctx)).collect();
+    Ok(Value::from_array(Array::new(r, c, data)).into())
+}
+
+fn randn(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, "randn")?;
+    // Box–Muller.
+    let data = (0..r * c)
+        .map(|_| {
+            let u1 = uniform(ctx);
+            let u2 = uniform(ctx);
+            (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+        })
+        .collect();
+    Ok(Value::from_array(Array::new(r, c, data)).into())
+}
+
+fn rng(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let seed = match args.first() {
+        Some(v) if v.is_string() => 0.0,
+        Some(v) => v.to_f64("rng: seed")?,
+        None => 0.0,
+    };
+    // splitmix64 of the seed, so that nearby seeds give unrelated streams.
+    let mut z = (seed as u64).wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^= z >> 31;
+    ctx.rng_state = if z == 0 { 1 } else { z };
+    Ok(Outputs::None)
+}
+
+fn eps(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    match args.first() {
+        None => Ok(Value::Num(f64::EPSILON).into()),
+        Some(v) => {
+            let x = v.to_f64("eps")?.abs();
+            if !x.is_finite() {
+                return Ok(Value::Num(f64::NAN).into());
+            }
+            if x < f64::MIN_POSITIVE {
+                return Ok(Value::Num(f64::from_bits(1)).into());
+            }
+            let e = x.log2().floor();
+            Ok(Value::Num(2f64.powf(e - 52.0)).into())
+        }
+    }
+}
+
+fn repmat(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let (m, n) = dims_args(&args[1..], "repmat")?;
+    match &args[0] {
+        Value::Cell(c) => {
+            let (r, k) = (c.rows, c.cols);
+            let mut data = Vec::with_capacity(r * k * m * n);
+            for jj in 0..k * n {
+                for ii in 0..r * m {
+                    data.push(c.data[(jj % k) * r + ii % r].clone());
+                }
+            }
+            Ok(Value::Cell(Rc::new(CellArray { rows: r * m, cols: k * n, data })).into())
+        }
+        v => {
+            let a = v.to_array()?;
+            let (r, k) = (a.rows(), a.cols());
+            let pick = |src: &[f64]| -> Vec<f64> {
+                let mut out = Vec::with_capacity(r * k * m * n);
+                for jj in 0..k * n {
+                    for ii in 0..r * m {
+                        out.push(src[(jj % k) * r + ii % r]);
+                    }
+                }
+                out
+            };
+            let re = pick(a.re());
+            let out = match a.im() {
+                Some(im) => Array::complex(r * m, k * n, re, pick(im)),
+                None => Array::new(r * m, k * n, re),
+            };
+            Ok(Value::from_array(out.with_class(a.class())).into())
+        }
+    }
+}
+
+fn reshape(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let n = args[0].numel();
+    // One dimension may be [] and is then computed.
+    let mut dims: Vec<Option<usize>> = Vec::new();
+    if args.len() == 2 {
+        for d in args[1].to_f64_vec("reshape")? {
+            dims.push(Some(d as usize));
+        }
+    } else {
+        for v in &args[1..] {
+            if v.numel() == 0 {
+                dims.push(None);
+            } else {
+                dims.push(Some(v.to_usize("reshape: size")?));
+            }
+        }
+    }
+    let known: usize = dims.iter().flatten().product();
+    let dims: Vec<usize> = dims
+        .iter()
+        .map(|d| d.unwrap_or(if known == 0 { 0 } else { n / known }))
+        .collect();
+    let (r, c) = match dims.as_slice() {
+        [r, c, rest @ ..] if rest.iter().all(|&x| x == 1) => (*r, *c),
+        _ => return Err(invalid("reshape: only 2-D shapes are supported")),
+    };
+    if r * c != n {
+        return Err(invalid(format!(
+            "reshape: can't reshape {}x{} array to {r}x{c} array",
+            args[0].size().0,
+            args[0].size().1
+        )));
+    }
+    match &args[0] {
+        Value::Cell(cell) => Ok(Value::Cell(Rc::new(CellArray { rows: r, cols: c, data: cell.data.clone() })).into()),
+        v => Ok(Value::from_array(v.to_array()?.into_owned().reshaped(r, c)).into()),
+    }
+}
+
+fn cell(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let (r, c) = dims_args(args, "cell")?;
+    Ok(Value::Cell(Rc::new(CellArray { rows: r, cols: c, data: vec![Value::empty(); r * c] })).into())
+}
+
+fn make_struct(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    if args.len() % 2 != 0 {
+        return Err(invalid("struct: additional arguments must occur as \"field\", VALUE pairs"));
+    }
+    let mut s = Struct::new();
+    for pair in args.chunks(2) {
+        let name = pair[0].to_str("struct: field name")?;
+        let v = match &pair[1] {
+            // struct('a', {x}) stores x, as MATLAB does for 1×1 cells.
+            Value::Cell(c) if c.data.len() == 1 => c.data[0].clone(),
+            Value::Cell(c) if !c.data.is_empty() => {
+                return Err(invalid("struct: struct arrays (cell values with several elements) are not supported"))
+            }
+            other => other.clone(),
+        };
+        s.set(&name, v);
+    }
+    Ok(Value::Struct(Rc::new(s)).into())
+}
+
+fn colon(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let a = f64_arg(args, 0, "colon")?;
+    let (s, b) = if args.len() == 3 {
+        (f64_arg(args, 1, "colon")?, f64_arg(args, 2, "colon")?)
+    } else {
+        (1.0, f64_arg(args, 1, "colon")?)
+    };
+    let n = super::super::interp::range_count(a, s, b);
+    if n > super::super::index::MAX_ELEMENTS {
+        return Err(invalid("colon: range too large"));
+    }
+    let data = (0..n).map(|k| super::super::interp::range_element(a, s, b, n, k)).collect();
+    let _ = NumClass::Double;
+    Ok(Value::row(data).into())
+}

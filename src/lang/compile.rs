@@ -1,0 +1,1003 @@
+//! AST → an executable tree with names resolved to frame slots.
+//!
+//! Owns: scope analysis (which names are variables in a script, function or
+//! anonymous function), resolving every other name to a builtin or user
+//! function once, `end` inside indices, and the `Node`/`Op` forms the
+//! interpreter runs. Resolving here, before running, is what lets a scalar
+//! loop run without hashing a name or allocating. It must not evaluate
+//! anything.
+
+use std::collections::{BTreeSet, HashMap};
+use std::rc::Rc;
+
+use crate::syntax::ast::{self, Accessor, BinOp, Expr, LValue, SExpr, SStmt, Stmt, UnOp};
+use crate::syntax::pretty::expr_to_string;
+use crate::syntax::{Span, Spanned};
+
+use super::array::Array;
+use super::error::{ErrorKind, EvalError, EvalResult};
+use super::function::{AnonCode, Callee};
+use super::value::Value;
+
+/// An index into a frame.
+pub type Slot = usize;
+
+/// An executable expression.
+#[derive(Debug)]
+pub enum Node {
+    /// A literal.
+    Const(Value),
+    /// A variable; when unset at run time, `fallback` is called instead
+    /// (`i` is the imaginary unit until assigned).
+    Var {
+        /// Frame slot.
+        slot: Slot,
+        /// The name, for messages.
+        name: Rc<str>,
+        /// What to call when the variable is unset.
+        fallback: Callee,
+        /// Where.
+        span: Span,
+    },
+    /// A global variable.
+    Global {
+        /// Its name.
+        name: Rc<str>,
+        /// Where.
+        span: Span,
+    },
+    /// A call of a function (the name is not a variable here).
+    Call {
+        /// What is called.
+        callee: Callee,
+        /// Arguments.
+        args: Vec<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// `x(args)` where `x` is a variable: an index, or a call when `x` is a
+    /// function handle, or `fallback` when `x` is unset.
+    VarIndex {
+        /// Frame slot of `x`.
+        slot: Slot,
+        /// The name.
+        name: Rc<str>,
+        /// Called when `x` is unset.
+        fallback: Callee,
+        /// Subscripts.
+        args: Vec<Node>,
+        /// Whether a subscript mentions `end`.
+        uses_end: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `expr(args)` on any other value.
+    Index {
+        /// The indexed value.
+        base: Box<Node>,
+        /// Subscripts.
+        args: Vec<Node>,
+        /// Whether a subscript mentions `end`.
+        uses_end: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `c{args}`.
+    CellIndex {
+        /// The cell array.
+        base: Box<Node>,
+        /// Subscripts.
+        args: Vec<Node>,
+        /// Whether a subscript mentions `end`.
+        uses_end: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `s.name`.
+    Field {
+        /// The struct.
+        base: Box<Node>,
+        /// Field name.
+        name: Rc<str>,
+        /// Where.
+        span: Span,
+    },
+    /// `s.(expr)`.
+    DynField {
+        /// The struct.
+        base: Box<Node>,
+        /// Field name expression.
+        name: Box<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// A prefix operator.
+    Unary {
+        /// Operator.
+        op: UnOp,
+        /// Operand.
+        arg: Box<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// A binary operator (`&&` and `||` short-circuit).
+    Binary {
+        /// Operator.
+        op: BinOp,
+        /// Left operand.
+        lhs: Box<Node>,
+        /// Right operand.
+        rhs: Box<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// `a:b` or `a:s:b`.
+    Range {
+        /// Start.
+        start: Box<Node>,
+        /// Step.
+        step: Option<Box<Node>>,
+        /// Stop.
+        stop: Box<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// `[...]`.
+    Matrix {
+        /// Rows of elements.
+        rows: Vec<Vec<Node>>,
+        /// Where.
+        span: Span,
+    },
+    /// `{...}`.
+    CellLit {
+        /// Rows of elements.
+        rows: Vec<Vec<Node>>,
+        /// Where.
+        span: Span,
+    },
+    /// `x'` or `x.'`.
+    Transpose {
+        /// Whether complex values are conjugated (`'`).
+        conjugate: bool,
+        /// Operand.
+        arg: Box<Node>,
+        /// Where.
+        span: Span,
+    },
+    /// `@(x) ...`: makes a closure capturing `captures` (outer slots).
+    AnonFn {
+        /// Compiled body.
+        code: Rc<AnonCode>,
+        /// Outer slots copied into slots `n_params..` of the closure.
+        captures: Vec<Slot>,
+    },
+    /// `@name`.
+    Handle {
+        /// Name as written.
+        name: Rc<str>,
+        /// What it calls.
+        callee: Callee,
+    },
+    /// `end` inside the subscripts of the innermost index.
+    End {
+        /// Which subscript (0-based).
+        position: usize,
+        /// How many subscripts.
+        count: usize,
+        /// Where.
+        span: Span,
+    },
+    /// A bare `:` subscript.
+    Colon,
+}
+
+impl Node {
+    /// Where this node was written (constants have no span).
+    pub fn span(&self) -> Option<Span> {
+        match self {
+            Node::Var { span, .. }
+            | Node::Global { span, .. }
+            | Node::Call { span, .. }
+            | Node::VarIndex { span, .. }
+            | Node::Index { span, .. }
+            | Node::CellIndex { span, .. }
+            | Node::Field { span, .. }
+            | Node::DynField { span, .. }
+            | Node::Unary { span, .. }
+            | Node::Binary { span, .. }
+            | Node::Range { span, .. }
+            | Node::Matrix { span, .. }
+            | Node::CellLit { span, .. }
+            | Node::Transpose { span, .. }
+            | Node::End { span, .. } => Some(*span),
+            _ => None,
+        }
+    }
+}
+
+/// Where an assignment stores.
+#[derive(Debug)]
+pub enum Store {
+    /// A frame slot.
+    Slot(Slot),
+    /// A global variable.
+    Global(Rc<str>),
+}
+
+/// One step into a value on the left of `=`.
+#[derive(Debug)]
+pub enum PathStep {
+    /// `(args)`
+    Paren(Vec<Node>),
+    /// `{args}`
+    Brace(Vec<Node>),
+    /// `.name`
+    Field(Rc<str>),
+    /// `.(expr)`
+    DynField(Node),
+}
+
+/// An assignment target.
+#[derive(Debug)]
+pub struct Target {
+    /// The variable.
+    pub store: Store,
+    /// Its name, for display.
+    pub name: Rc<str>,
+    /// Steps into it.
+    pub path: Vec<(PathStep, Span)>,
+    /// Whether a subscript mentions `end`.
+    pub uses_end: bool,
+    /// Where.
+    pub span: Span,
+}
+
+/// An executable statement.
+#[derive(Debug)]
+pub enum Op {
+    /// A bare expression (`name` set when it is a lone variable, which is
+    /// displayed under its own name instead of `ans`).
+    Expr {
+        /// The expression.
+        node: Node,
+        /// Variable name when the expression is just a variable.
+        name: Option<Rc<str>>,
+        /// Whether to display.
+        print: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `target = value`.
+    Assign {
+        /// Target.
+        target: Target,
+        /// Value.
+        value: Node,
+        /// Whether to display.
+        print: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `[a, ~, c] = value`.
+    MultiAssign {
+        /// Targets (`None` for `~`).
+        targets: Vec<Option<Target>>,
+        /// Value (a call).
+        value: Node,
+        /// Whether to display.
+        print: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `if`.
+    If {
+        /// Conditions and bodies.
+        arms: Vec<(Node, Vec<Op>)>,
+        /// `else` body.
+        otherwise: Vec<Op>,
+    },
+    /// `for`.
+    For {
+        /// Loop variable.
+        var: Target,
+        /// Values iterated over (by column).
+        values: Node,
+        /// Body.
+        body: Vec<Op>,
+        /// Where.
+        span: Span,
+    },
+    /// `while`.
+    While {
+        /// Condition.
+        cond: Node,
+        /// Body.
+        body: Vec<Op>,
+    },
+    /// `switch`.
+    Switch {
+        /// Subject.
+        subject: Node,
+        /// Cases.
+        cases: Vec<(Node, Vec<Op>)>,
+        /// `otherwise`.
+        otherwise: Vec<Op>,
+    },
+    /// `try`/`catch`.
+    Try {
+        /// Body.
+        body: Vec<Op>,
+        /// Error variable.
+        catch_var: Option<Target>,
+        /// Handler.
+        handler: Vec<Op>,
+    },
+    /// `break`.
+    Break(Span),
+    /// `continue`.
+    Continue(Span),
+    /// `return`.
+    Return,
+    /// `global a b`: make sure the globals exist.
+    Global(Vec<Rc<str>>),
+    /// Command syntax, as a call with string arguments.
+    Command {
+        /// What is called.
+        callee: Callee,
+        /// The words.
+        words: Vec<Value>,
+        /// Whether to display a result.
+        print: bool,
+        /// Where.
+        span: Span,
+    },
+    /// `clear` / `clear x y`.
+    Clear {
+        /// Slots to clear (`None`: all).
+        slots: Option<Vec<Slot>>,
+    },
+    /// A `%%` section title.
+    Section(String),
+}
+
+/// Name → slot map of one scope (a script workspace or a function).
+#[derive(Debug, Default, Clone)]
+pub struct Scope {
+    slots: HashMap<String, Slot>,
+    names: Vec<Rc<str>>,
+    globals: BTreeSet<String>,
+}
+
+impl Scope {
+    /// The slot of a variable, allocating one when new.
+    pub fn slot(&mut self, name: &str) -> Slot {
+        if let Some(&s) = self.slots.get(name) {
+            return s;
+        }
+        let s = self.names.len();
+        self.slots.insert(name.to_string(), s);
+        self.names.push(Rc::from(name));
+        s
+    }
+
+    /// The slot of a variable, if it is one.
+    pub fn get(&self, name: &str) -> Option<Slot> {
+        self.slots.get(name).copied()
+    }
+
+    /// Number of slots.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Whether there are no variables.
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
+    /// The name of a slot.
+    pub fn name(&self, slot: Slot) -> &Rc<str> {
+        &self.names[slot]
+    }
+
+    /// All (name, slot) pairs.
+    pub fn iter(&self) -> impl Iterator<Item = (&str, Slot)> {
+        self.slots.iter().map(|(k, &v)| (k.as_str(), v))
+    }
+}
+
+/// Largest nesting of expressions the compiler follows.
+pub const MAX_EXPR_DEPTH: usize = 2000;
+
+/// Compiles statements of one scope.
+pub struct Compiler<'a> {
+    scope: &'a mut Scope,
+    resolve: &'a dyn Fn(&str) -> Callee,
+    end_ctx: Vec<Option<(usize, usize)>>,
+    depth: usize,
+}
+
+fn misplaced(message: &str, span: Span) -> EvalError {
+    EvalError::from(ErrorKind::Misplaced {
+        message: message.into(),
+    })
+    .at(span)
+}
+
+impl<'a> Compiler<'a> {
+    /// A compiler for `scope`, resolving non-variable names with `resolve`.
+    pub fn new(scope: &'a mut Scope, resolve: &'a dyn Fn(&str) -> Callee) -> Self {
+        Compiler {
+            scope,
+            resolve,
+            end_ctx: Vec::new(),
+            depth: 0,
+        }
+    }
+
+    /// Declare the variables a body assigns, then compile it.
+    pub fn compile_body(&mut self, body: &[SStmt]) -> EvalResult<Vec<Op>> {
+        let mut names = Vec::new();
+        let mut globals = Vec::new();
+        collect_assigned(body, &mut names, &mut globals);
+        for g in globals {
+            self.scope.globals.insert(g);
+        }
+        for n in names {
+            if !self.scope.globals.contains(&n) {
+                self.scope.slot(&n);
+            }
+        }
+        self.stmts(body)
+    }
+
+    fn stmts(&mut self, body: &[SStmt]) -> EvalResult<Vec<Op>> {
+        body.iter().map(|s| self.stmt(s)).collect()
+    }
+
+    fn stmt(&mut self, s: &SStmt) -> EvalResult<Op> {
+        let span = s.span;
+        Ok(match &s.node {
+            Stmt::Expr { expr, print } => {
+                let name = match &expr.node {
+                    Expr::Ident(n) if self.scope.get(n).is_some() || self.scope.globals.contains(n) => {
+                        Some(Rc::from(n.as_str()))
+                    }
+                    _ => None,
+                };
+                Op::Expr {
+                    node: self.expr(expr)?,
+                    name,
+                    print: *print,
+                    span,
+                }
+            }
+            Stmt::Assign {
+                targets,
+                bracketed,
+                value,
+                print,
+            } => {
+                let value_node = self.expr(value)?;
+                if targets.len() == 1 && !bracketed {
+                    let target = self
+                        .target(&targets[0])?
+                        .ok_or_else(|| misplaced("`~` can only be used in [ ] = ...", span))?;
+                    Op::Assign {
+                        target,
+                        value: value_node,
+                        print: *print,
+                        span,
+                    }
+                } else {
+                    let ts = targets
+                        .iter()
+                        .map(|t| self.target(t))
+                        .collect::<EvalResult<Vec<_>>>()?;
+                    Op::MultiAssign {
+                        targets: ts,
+                        value: value_node,
+                        print: *print,
+                        span,
+                    }
+                }
+            }
+            Stmt::Command { name, words, print } => self.command(name, words, *print, span)?,
+            Stmt::If { arms, otherwise } => Op::If {
+                arms: arms
+                    .iter()
+                    .map(|(c, b)| Ok((self.expr(c)?, self.stmts(b)?)))
+                    .collect::<EvalResult<_>>()?,
+                otherwise: match otherwise {
+                    Some(b) => self.stmts(b)?,
+                    None => Vec::new(),
+                },
+            },
+            Stmt::For { var, values, body } => Op::For {
+                var: self.simple_target(var),
+                values: self.expr(values)?,
+                body: self.stmts(body)?,
+                span,
+            },
+            Stmt::While { cond, body } => Op::While {
+                cond: self.expr(cond)?,
+                body: self.stmts(body)?,
+            },
+            Stmt::Switch {
+                subject,
+                cases,
+                otherwise,
+            } => Op::Switch {
+                subject: self.expr(subject)?,
+                cases: cases
+                    .iter()
+                    .map(|(c, b)| Ok((self.expr(c)?, self.stmts(b)?)))
+                    .collect::<EvalResult<_>>()?,
+                otherwise: match otherwise {
+                    Some(b) => self.stmts(b)?,
+                    None => Vec::new(),
+                },
+            },
+            Stmt::Try {
+                body,
+                catch_var,
+                handler,
+            } => Op::Try {
+                body: self.stmts(body)?,
+                catch_var: catch_var.as_ref().map(|v| self.simple_target(v)),
+                handler: self.stmts(handler)?,
+            },
+            Stmt::Break => Op::Break(span),
+            Stmt::Continue => Op::Continue(span),
+            Stmt::Return => Op::Return,
+            Stmt::Global(names) | Stmt::Persistent(names) => {
+                Op::Global(names.iter().map(|n| Rc::from(n.node.as_str())).collect())
+            }
+            Stmt::Section(title) => Op::Section(title.clone()),
+        })
+    }
+
+    fn command(
+        &mut self,
+        name: &Spanned<String>,
+        words: &[Spanned<String>],
+        print: bool,
+        span: Span,
+    ) -> EvalResult<Op> {
+        if name.node == "clear" || name.node == "clearvars" {
+            let all = words.is_empty()
+                || words
+                    .iter()
+                    .any(|w| matches!(w.node.as_str(), "all" | "-all" | "variables" | "-v"));
+            if all {
+                return Ok(Op::Clear { slots: None });
+            }
+            let slots = words.iter().filter_map(|w| self.scope.get(&w.node)).collect();
+            return Ok(Op::Clear { slots: Some(slots) });
+        }
+        Ok(Op::Command {
+            callee: (self.resolve)(&name.node),
+            words: words.iter().map(|w| Value::str(&w.node)).collect(),
+            print,
+            span,
+        })
+    }
+
+    fn simple_target(&mut self, var: &Spanned<String>) -> Target {
+        let store = if self.scope.globals.contains(&var.node) {
+            Store::Global(Rc::from(var.node.as_str()))
+        } else {
+            Store::Slot(self.scope.slot(&var.node))
+        };
+        Target {
+            store,
+            name: Rc::from(var.node.as_str()),
+            path: Vec::new(),
+            uses_end: false,
+            span: var.span,
+        }
+    }
+
+    fn target(&mut self, lv: &Spanned<LValue>) -> EvalResult<Option<Target>> {
+        let LValue::Var { name, path } = &lv.node else {
+            return Ok(None);
+        };
+        let mut t = self.simple_target(name);
+        t.span = lv.span;
+        for step in path {
+            let compiled = match &step.node {
+                Accessor::Paren(args) => {
+                    let (a, e) = self.subscripts(args)?;
+                    t.uses_end |= e;
+                    PathStep::Paren(a)
+                }
+                Accessor::Brace(args) => {
+                    let (a, e) = self.subscripts(args)?;
+                    t.uses_end |= e;
+                    PathStep::Brace(a)
+                }
+                Accessor::Field(f) => PathStep::Field(Rc::from(f.as_str())),
+                Accessor::DynField(e) => PathStep::DynField(self.expr(e)?),
+            };
+            t.path.push((compiled, step.span));
+        }
+        Ok(Some(t))
+    }
+
+    /// Compile subscripts, with `end` referring to their position.
+    fn subscripts(&mut self, args: &[SExpr]) -> EvalResult<(Vec<Node>, bool)> {
+        let count = args.len();
+        let mut uses_end = false;
+        let mut out = Vec::with_capacity(count);
+        for (position, a) in args.iter().enumerate() {
+            uses_end |= mentions_end(a);
+            self.end_ctx.push(Some((position, count)));
+            let n = self.expr(a);
+            self.end_ctx.pop();
+            out.push(n?);
+        }
+        Ok((out, uses_end))
+    }
+
+    fn call_args(&mut self, args: &[SExpr]) -> EvalResult<Vec<Node>> {
+        self.end_ctx.push(None);
+        let r = args.iter().map(|a| self.expr(a)).collect();
+        self.end_ctx.pop();
+        r
+    }
+
+    /// Compile an expression.
+    pub fn expr(&mut self, e: &SExpr) -> EvalResult<Node> {
+        self.depth += 1;
+        if self.depth > MAX_EXPR_DEPTH {
+            self.depth -= 1;
+            return Err(misplaced(
+                &format!("expression nested too deeply (more than {MAX_EXPR_DEPTH} levels)"),
+                e.span,
+            ));
+        }
+        let r = self.expr_inner(e);
+        self.depth -= 1;
+        r
+    }
+
+    fn var_node(&mut self, name: &str, span: Span) -> Option<Node> {
+        if self.scope.globals.contains(name) {
+            return Some(Node::Global {
+                name: Rc::from(name),
+                span,
+            });
+        }
+        let slot = self.scope.get(name)?;
+        Some(Node::Var {
+            slot,
+            name: self.scope.name(slot).clone(),
+            fallback: (self.resolve)(name),
+            span,
+        })
+    }
+
+    fn expr_inner(&mut self, e: &SExpr) -> EvalResult<Node> {
+        let span = e.span;
+        Ok(match &e.node {
+            Expr::Number(v) => Node::Const(Value::Num(*v)),
+            Expr::Imag(v) => Node::Const(Value::complex(num_complex::Complex64::new(0.0, *v))),
+            Expr::Str(s, _) => Node::Const(Value::str(s)),
+            Expr::Ident(name) => match self.var_node(name, span) {
+                Some(n) => n,
+                None => Node::Call {
+                    callee: (self.resolve)(name),
+                    args: Vec::new(),
+                    span,
+                },
+            },
+            Expr::End => match self.end_ctx.last() {
+                Some(Some((position, count))) => Node::End {
+                    position: *position,
+                    count: *count,
+                    span,
+                },
+                _ => {
+                    return Err(misplaced(
+                        "'end' can only be used inside the subscripts of an array",
+                        span,
+                    ))
+                }
+            },
+            Expr::Colon => Node::Colon,
+            Expr::Matrix(rows) => {
+                let rows = self.rows(rows)?;
+                if rows.is_empty() {
+                    Node::Const(Value::empty())
+                } else {
+                    Node::Matrix { rows, span }
+                }
+            }
+            Expr::Cell(rows) => Node::CellLit {
+                rows: self.rows(rows)?,
+                span,
+            },
+            Expr::Paren(inner) => self.expr(inner)?,
+            Expr::Unary(op, arg) => {
+                let arg = self.expr(arg)?;
+                match (op, &arg) {
+                    (UnOp::Neg, Node::Const(Value::Num(v))) => Node::Const(Value::Num(-v)),
+                    _ => Node::Unary {
+                        op: *op,
+                        arg: Box::new(arg),
+                        span,
+                    },
+                }
+            }
+            Expr::Binary(op, a, b) => Node::Binary {
+                op: *op,
+                lhs: Box::new(self.expr(a)?),
+                rhs: Box::new(self.expr(b)?),
+                span,
+            },
+            Expr::Range { start, step, stop } => Node::Range {
+                start: Box::new(self.expr(start)?),
+                step: match step {
+                    Some(s) => Some(Box::new(self.expr(s)?)),
+                    None => None,
+                },
+                stop: Box::new(self.expr(stop)?),
+                span,
+            },
+            Expr::Transpose(kind, arg) => Node::Transpose {
+                conjugate: *kind == ast::Transpose::Conjugate,
+                arg: Box::new(self.expr(arg)?),
+                span,
+            },
+            Expr::Call(base, args) => self.call(base, args, span)?,
+            Expr::CellIndex(base, args) => {
+                let base = self.expr(base)?;
+                let (args, uses_end) = self.subscripts(args)?;
+                Node::CellIndex {
+                    base: Box::new(base),
+                    args,
+                    uses_end,
+                    span,
+                }
+            }
+            Expr::Field(base, name) => Node::Field {
+                base: Box::new(self.expr(base)?),
+                name: Rc::from(name.as_str()),
+                span,
+            },
+            Expr::DynField(base, name) => Node::DynField {
+                base: Box::new(self.expr(base)?),
+                name: Box::new(self.expr(name)?),
+                span,
+            },
+            Expr::AnonFn { params, body } => self.anon(params, body, e)?,
+            Expr::FuncHandle(name) => Node::Handle {
+                name: Rc::from(name.as_str()),
+                callee: (self.resolve)(name),
+            },
+        })
+    }
+
+    fn rows(&mut self, rows: &[Vec<SExpr>]) -> EvalResult<Vec<Vec<Node>>> {
+        rows.iter()
+            .filter(|r| !r.is_empty())
+            .map(|r| r.iter().map(|e| self.expr(e)).collect())
+            .collect()
+    }
+
+    fn call(&mut self, base: &SExpr, args: &[SExpr], span: Span) -> EvalResult<Node> {
+        if let Expr::Ident(name) = &base.node {
+            if self.scope.globals.contains(name) {
+                let b = self.var_node(name, base.span).ok_or_else(|| misplaced("global", span))?;
+                let (args, uses_end) = self.subscripts(args)?;
+                return Ok(Node::Index {
+                    base: Box::new(b),
+                    args,
+                    uses_end,
+                    span,
+                });
+            }
+            if let Some(slot) = self.scope.get(name) {
+                let (args, uses_end) = self.subscripts(args)?;
+                return Ok(Node::VarIndex {
+                    slot,
+                    name: self.scope.name(slot).clone(),
+                    fallback: (self.resolve)(name),
+                    args,
+                    uses_end,
+                    span,
+                });
+            }
+            return Ok(Node::Call {
+                callee: (self.resolve)(name),
+                args: self.call_args(args)?,
+                span,
+            });
+        }
+        let b = self.expr(base)?;
+        let (args, uses_end) = self.subscripts(args)?;
+        Ok(Node::Index {
+            base: Box::new(b),
+            args,
+            uses_end,
+            span,
+        })
+    }
+
+    fn anon(&mut self, params: &[String], body: &SExpr, whole: &SExpr) -> EvalResult<Node> {
+        let mut inner = Scope::default();
+        for p in params {
+            // `~` parameters still take a slot so positions line up.
+            let key = if p == "~" {
+                format!("~{}", inner.len())
+            } else {
+                p.clone()
+            };
+            inner.slot(&key);
+        }
+        let mut free = BTreeSet::new();
+        free_idents(body, &mut Vec::new(), &mut free);
+        let mut captures = Vec::new();
+        for name in &free {
+            if inner.get(name).is_some() {
+                continue;
+            }
+            if let Some(outer) = self.scope.get(name) {
+                inner.slot(name);
+                captures.push(outer);
+            }
+        }
+        let resolve = self.resolve;
+        let mut sub = Compiler::new(&mut inner, resolve);
+        sub.depth = self.depth;
+        let body_node = sub.expr(body)?;
+        let code = AnonCode {
+            n_params: params.len(),
+            n_slots: inner.len(),
+            body: body_node,
+            text: expr_to_string(whole),
+        };
+        Ok(Node::AnonFn {
+            code: Rc::new(code),
+            captures,
+        })
+    }
+}
+
+fn mentions_end(e: &SExpr) -> bool {
+    match &e.node {
+        Expr::End => true,
+        // `end` inside a nested index refers to that index, not this one.
+        Expr::Call(b, _) | Expr::CellIndex(b, _) => mentions_end(b),
+        Expr::Paren(x) | Expr::Unary(_, x) | Expr::Transpose(_, x) | Expr::Field(x, _) => {
+            mentions_end(x)
+        }
+        Expr::DynField(a, b) | Expr::Binary(_, a, b) => mentions_end(a) || mentions_end(b),
+        Expr::Range { start, step, stop } => {
+            mentions_end(start) || step.as_ref().is_some_and(|s| mentions_end(s)) || mentions_end(stop)
+        }
+        Expr::Matrix(rows) | Expr::Cell(rows) => rows.iter().flatten().any(mentions_end),
+        _ => false,
+    }
+}
+
+/// Names an expression reads that are not bound by its own anonymous
+/// functions' parameters.
+fn free_idents(e: &SExpr, bound: &mut Vec<String>, out: &mut BTreeSet<String>) {
+    let mut go = |x: &SExpr, bound: &mut Vec<String>| free_idents(x, bound, out);
+    match &e.node {
+        Expr::Ident(n) => {
+            if !bound.contains(n) {
+                out.insert(n.clone());
+            }
+        }
+        Expr::Matrix(rows) | Expr::Cell(rows) => {
+            for x in rows.iter().flatten() {
+                go(x, bound);
+            }
+        }
+        Expr::Paren(x) | Expr::Unary(_, x) | Expr::Transpose(_, x) | Expr::Field(x, _) => {
+            go(x, bound)
+        }
+        Expr::Binary(_, a, b) | Expr::DynField(a, b) => {
+            go(a, bound);
+            go(b, bound);
+        }
+        Expr::Range { start, step, stop } => {
+            go(start, bound);
+            if let Some(s) = step {
+                go(s, bound);
+            }
+            go(stop, bound);
+        }
+        Expr::Call(b, args) | Expr::CellIndex(b, args) => {
+            go(b, bound);
+            for a in args {
+                go(a, bound);
+            }
+        }
+        Expr::AnonFn { params, body } => {
+            let n = bound.len();
+            bound.extend(params.iter().cloned());
+            go(body, bound);
+            bound.truncate(n);
+        }
+        _ => {}
+    }
+}
+
+/// Every variable a body may assign (so that reads of it resolve to a slot).
+fn collect_assigned(body: &[SStmt], names: &mut Vec<String>, globals: &mut Vec<String>) {
+    for s in body {
+        match &s.node {
+            Stmt::Assign { targets, .. } => {
+                for t in targets {
+                    if let LValue::Var { name, .. } = &t.node {
+                        names.push(name.node.clone());
+                    }
+                }
+            }
+            Stmt::For { var, body, .. } => {
+                names.push(var.node.clone());
+                collect_assigned(body, names, globals);
+            }
+            Stmt::While { body, .. } => collect_assigned(body, names, globals),
+            Stmt::If { arms, otherwise } => {
+                for (_, b) in arms {
+                    collect_assigned(b, names, globals);
+                }
+                if let Some(b) = otherwise {
+                    collect_assigned(b, names, globals);
+                }
+            }
+            Stmt::Switch {
+                cases, otherwise, ..
+            } => {
+                for (_, b) in cases {
+                    collect_assigned(b, names, globals);
+                }
+                if let Some(b) = otherwise {
+                    collect_assigned(b, names, globals);
+                }
+            }
+            Stmt::Try {
+                body,
+                catch_var,
+                handler,
+            } => {
+                collect_assigned(body, names, globals);
+                if let Some(v) = catch_var {
+                    names.push(v.node.clone());
+                }
+                collect_assigned(handler, names, globals);
+            }
+            Stmt::Global(vs) | Stmt::Persistent(vs) => {
+                globals.extend(vs.iter().map(|v| v.node.clone()));
+            }
+            Stmt::Command { name, words, .. } if name.node == "syms" => {
+                for w in words {
+                    let n: String = w
+                        .node
+                        .chars()
+                        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                        .collect();
+                    if !n.is_empty()
+                        && !matches!(
+                            n.as_str(),
+                            "real" | "positive" | "integer" | "rational" | "clear" | "nonnegative"
+                        )
+                    {
+                        names.push(n);
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// A constant 0×0 double, for `x(:) = []` deletion checks.
+pub fn is_empty_literal(node: &Node) -> bool {
+    matches!(node, Node::Const(Value::Array(a)) if a.rows() == 0 && a.cols() == 0 && *a.as_ref() == Array::empty())
+}

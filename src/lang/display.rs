@@ -1,0 +1,410 @@
+//! How values are shown: `x = 5`, aligned matrix columns, structs, cells.
+//!
+//! Owns: the text of automatic display (`x = ...` after a statement without
+//! `;`) and of `disp`, following GNU Octave 7's `format short` / `format
+//! long` layout (pr-output.cc), which students compare against: 5 (or 16)
+//! significant digits, a shared fixed or exponent format per matrix, exact
+//! zeros as `0`, and column chunks for an 80-character terminal. It must not
+//! evaluate anything.
+
+use super::array::{Array, NumClass};
+use super::value::{CellArray, Struct, Value};
+
+/// `format short` or `format long`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Format {
+    /// 5 significant digits.
+    #[default]
+    Short,
+    /// 16 significant digits.
+    Long,
+}
+
+impl Format {
+    fn precision(self) -> i32 {
+        match self {
+            Format::Short => 5,
+            Format::Long => 16,
+        }
+    }
+
+    /// Widest fixed-point field before switching to exponent form.
+    fn max_width(self) -> i32 {
+        match self {
+            Format::Short => 10,
+            Format::Long => 20,
+        }
+    }
+
+    fn max_int_width(self) -> i32 {
+        match self {
+            Format::Short => 8,
+            Format::Long => 17,
+        }
+    }
+}
+
+const TERMINAL_WIDTH: usize = 80;
+
+/// A number layout shared by all elements of one display.
+#[derive(Debug, Clone, Copy)]
+enum Layout {
+    /// Integers in a field of `fw`.
+    Int { fw: usize },
+    /// Fixed point with `rd` decimals in a field of `fw`.
+    Fixed { fw: usize, rd: usize },
+    /// Exponent form with `rd` mantissa decimals.
+    Exp { rd: usize },
+}
+
+fn digits_of(x: f64) -> i32 {
+    if x == 0.0 || !x.is_finite() {
+        0
+    } else {
+        x.abs().log10().floor() as i32 + 1
+    }
+}
+
+fn ld_rd(digits: i32, prec: i32) -> (i32, i32) {
+    if digits > 0 {
+        (digits, if prec > digits { prec - digits } else { prec })
+    } else if digits < 0 {
+        (1, if prec > digits { prec - digits } else { prec })
+    } else {
+        (1, if prec > 1 { prec - 1 } else { prec })
+    }
+}
+
+/// Choose the layout for a set of real values (finite ones decide).
+fn layout(values: &[f64], fmt: Format, scalar: bool) -> Layout {
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let inf_or_nan = finite.len() != values.len();
+    let prec = fmt.precision();
+    let all_int = finite.iter().all(|v| v.fract() == 0.0);
+    let max_abs = finite.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let min_abs = finite.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
+    let min_abs = if min_abs.is_finite() { min_abs } else { 0.0 };
+    if all_int {
+        let digits = digits_of(max_abs).max(1);
+        let any_neg = finite.iter().any(|v| *v < 0.0);
+        let mut fw = if scalar {
+            digits + i32::from(any_neg)
+        } else {
+            digits + 1
+        };
+        if fw >= fmt.max_int_width() && !finite.is_empty() {
+            return Layout::Exp {
+                rd: (prec - 1) as usize,
+            };
+        }
+        if inf_or_nan && fw < 3 + i32::from(!scalar) {
+            fw = 3 + i32::from(!scalar);
+        }
+        return Layout::Int { fw: fw as usize };
+    }
+    let (ld_max, rd_max) = ld_rd(digits_of(max_abs), prec);
+    let (ld_min, rd_min) = ld_rd(digits_of(min_abs), prec);
+    let ld = ld_max.max(ld_min);
+    let rd = rd_max.max(rd_min);
+    let fw = 1 + ld + 1 + rd;
+    if fw >= fmt.max_width() {
+        return Layout::Exp {
+            rd: (prec - 1) as usize,
+        };
+    }
+    Layout::Fixed {
+        fw: fw as usize,
+        rd: rd as usize,
+    }
+}
+
+fn special(x: f64) -> Option<&'static str> {
+    if x.is_nan() {
+        Some("NaN")
+    } else if x == f64::INFINITY {
+        Some("Inf")
+    } else if x == f64::NEG_INFINITY {
+        Some("-Inf")
+    } else {
+        None
+    }
+}
+
+/// Format one number in a layout (not padded).
+fn number(x: f64, lay: Layout) -> String {
+    if let Some(s) = special(x) {
+        return s.to_string();
+    }
+    match lay {
+        Layout::Int { .. } => format!("{}", x as i128),
+        Layout::Fixed { rd, .. } => {
+            if x == 0.0 {
+                "0".to_string()
+            } else {
+                format!("{x:.rd$}")
+            }
+        }
+        Layout::Exp { rd } => exp_form(x, rd),
+    }
+}
+
+/// `1.2340e-03`: C's `%.{rd}e` with a two-digit exponent at least.
+fn exp_form(x: f64, rd: usize) -> String {
+    let s = format!("{x:.rd$e}");
+    match s.split_once('e') {
+        Some((mant, exp)) => {
+            let (sign, digits) = match exp.strip_prefix('-') {
+                Some(d) => ('-', d),
+                None => ('+', exp),
+            };
+            format!("{mant}e{sign}{digits:0>2}")
+        }
+        None => s,
+    }
+}
+
+fn width(lay: Layout) -> usize {
+    match lay {
+        Layout::Int { fw } | Layout::Fixed { fw, .. } => fw,
+        Layout::Exp { rd } => rd + 7,
+    }
+}
+
+/// Format a real scalar as display shows it after `x = `.
+pub fn format_real_scalar(x: f64, fmt: Format) -> String {
+    let lay = layout(&[x], fmt, true);
+    if x == 0.0 {
+        return "0".into();
+    }
+    number(x, lay)
+}
+
+fn complex_parts(re: f64, im: f64, lay_re: Layout, lay_im: Layout, pad: bool) -> String {
+    let r = number(re, lay_re);
+    let sign = if im < 0.0 || (im == 0.0 && im.is_sign_negative()) { '-' } else { '+' };
+    let i = number(im.abs(), lay_im);
+    if pad {
+        let w = width(lay_re);
+        let wi = width(lay_im).saturating_sub(1).max(1);
+        format!("{r:>w$} {sign} {i:>wi$}i")
+    } else {
+        format!("{r} {sign} {i}i")
+    }
+}
+
+fn layouts_complex(a: &Array, fmt: Format, scalar: bool) -> (Layout, Layout) {
+    let re = a.re();
+    let im: Vec<f64> = a.im().map_or(vec![0.0; re.len()], |v| v.to_vec());
+    let mut all = re.to_vec();
+    all.extend(im.iter().map(|v| v.abs()));
+    let mut lay = layout(&all, fmt, false);
+    if let (Layout::Int { fw }, true) = (lay, scalar) {
+        lay = Layout::Int { fw };
+    }
+    (lay, lay)
+}
+
+/// Text of a numeric/char/logical array's body (rows, no name).
+fn matrix_body(a: &Array, fmt: Format) -> String {
+    if a.class() == NumClass::Char {
+        let mut out = String::new();
+        for r in 0..a.rows() {
+            for c in 0..a.cols() {
+                out.push(char::from_u32(a.at(r, c) as u32).unwrap_or('\u{fffd}'));
+            }
+            out.push('\n');
+        }
+        return out;
+    }
+    let (cells, col_width) = if a.is_complex() {
+        let (lr, li) = layouts_complex(a, fmt, false);
+        let cells: Vec<String> = (0..a.len())
+            .map(|k| {
+                let c = a.get_c(k);
+                complex_parts(c.re, c.im, lr, li, true)
+            })
+            .collect();
+        let w = cells.iter().map(|s| s.len()).max().unwrap_or(0);
+        (cells, w + 3)
+    } else if a.class() == NumClass::Logical {
+        let cells: Vec<String> = a.re().iter().map(|v| format!("{}", *v as i64)).collect();
+        (cells, 3)
+    } else {
+        let lay = layout(a.re(), fmt, false);
+        let cells: Vec<String> = a.re().iter().map(|&v| number(v, lay)).collect();
+        let sep = if matches!(lay, Layout::Exp { .. }) { 3 } else { 2 };
+        let w = width(lay).max(cells.iter().map(|s| s.len()).max().unwrap_or(0));
+        (cells, w + sep)
+    };
+    let per_chunk = (TERMINAL_WIDTH / col_width.max(1)).max(1);
+    let mut out = String::new();
+    let chunks: Vec<(usize, usize)> = (0..a.cols())
+        .step_by(per_chunk)
+        .map(|s| (s, (s + per_chunk).min(a.cols())))
+        .collect();
+    for (n, &(start, end)) in chunks.iter().enumerate() {
+        if chunks.len() > 1 {
+            if end - start == 1 {
+                out.push_str(&format!(" Column {}:\n\n", start + 1));
+            } else if end == a.cols() {
+                out.push_str(&format!(" Columns {} and {}:\n\n", start + 1, end).replace(
+                    &format!(" and {}:", end),
+                    &if end - start == 2 {
+                        format!(" and {end}:")
+                    } else {
+                        format!(" through {end}:")
+                    },
+                ));
+            } else {
+                out.push_str(&format!(" Columns {} through {}:\n\n", start + 1, end));
+            }
+        }
+        for r in 0..a.rows() {
+            for c in start..end {
+                let s = &cells[c * a.rows() + r];
+                out.push_str(&format!("{s:>col_width$}"));
+            }
+            out.push('\n');
+        }
+        if chunks.len() > 1 && n + 1 < chunks.len() {
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// What `disp(v)` prints.
+pub fn disp(v: &Value, fmt: Format) -> String {
+    match v {
+        Value::Num(x) => format!("{}\n", format_real_scalar(*x, fmt)),
+        Value::Bool(b) => format!("{}\n", u8::from(*b)),
+        Value::Complex(c) => {
+            let a = Array::complex(1, 1, vec![c.re], vec![c.im]);
+            let (lr, li) = layouts_complex(&a, fmt, true);
+            format!("{}\n", complex_parts(c.re, c.im, lr, li, false))
+        }
+        Value::Array(a) => {
+            if a.is_empty() {
+                if a.class() == NumClass::Char {
+                    return "\n".into();
+                }
+                return String::new();
+            }
+            if a.class() == NumClass::Char {
+                return matrix_body(a, fmt);
+            }
+            matrix_body(a, fmt)
+        }
+        Value::Cell(c) => cell_body(c, fmt, 0),
+        Value::Struct(s) => struct_body(s, fmt, 4),
+        Value::Func(f) => format!("{}\n", f.text()),
+    }
+}
+
+/// What a statement without `;` prints for `name = v`.
+pub fn display(name: &str, v: &Value, fmt: Format) -> String {
+    match v {
+        Value::Num(x) => format!("{name} = {}\n", format_real_scalar(*x, fmt)),
+        Value::Bool(b) => format!("{name} = {}\n", u8::from(*b)),
+        Value::Complex(c) => {
+            let a = Array::complex(1, 1, vec![c.re], vec![c.im]);
+            let (lr, li) = layouts_complex(&a, fmt, true);
+            let text = complex_parts(c.re, c.im, lr, li, false);
+            let pad = if c.re < 0.0 { "" } else { " " };
+            format!("{name} = {pad}{text}\n")
+        }
+        Value::Array(a) => {
+            if a.is_empty() {
+                if a.class() == NumClass::Char && a.rows() <= 1 {
+                    return format!("{name} = \n");
+                }
+                return format!("{name} = []({}x{})\n", a.rows(), a.cols());
+            }
+            if a.class() == NumClass::Char && a.rows() == 1 {
+                return format!("{name} = {}\n", a.to_string_lossy());
+            }
+            if a.len() == 1 {
+                // A 1×1 char or logical array.
+                return format!("{name} = {}", disp(v, fmt));
+            }
+            format!("{name} =\n\n{}\n", matrix_body(a, fmt))
+        }
+        Value::Cell(c) => {
+            if c.data.is_empty() {
+                return format!("{name} = {{}}({}x{})\n", c.rows, c.cols);
+            }
+            format!("{name} =\n{}\n", cell_body(c, fmt, 0))
+        }
+        Value::Struct(s) => format!(
+            "{name} =\n\n  scalar structure containing the fields:\n\n{}\n",
+            struct_body(s, fmt, 4)
+        ),
+        Value::Func(f) => match f.as_ref() {
+            super::function::FuncValue::Named { .. } => format!("{name} = {}\n", f.text()),
+            super::function::FuncValue::Anon { .. } => format!("{name} =\n\n{}\n\n", f.text()),
+        },
+    }
+}
+
+fn indent(text: &str, by: usize) -> String {
+    let pad = " ".repeat(by);
+    text.lines()
+        .map(|l| {
+            if l.is_empty() {
+                String::new()
+            } else {
+                format!("{pad}{l}")
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+fn cell_body(c: &CellArray, fmt: Format, depth: usize) -> String {
+    let pad = " ".repeat(depth);
+    let mut out = format!("{pad}{{\n");
+    for col in 0..c.cols {
+        for row in 0..c.rows {
+            let v = &c.data[col * c.rows + row];
+            let label = format!("[{},{}]", row + 1, col + 1);
+            match v {
+                Value::Cell(inner) => {
+                    out.push_str(&format!("{pad}  {label} =\n"));
+                    out.push_str(&cell_body(inner, fmt, depth + 2));
+                }
+                _ => {
+                    let shown = display(&label, v, fmt);
+                    out.push_str(&indent(&shown, depth + 2));
+                    out.push('\n');
+                }
+            }
+        }
+    }
+    out.push_str(&format!("{pad}}}\n"));
+    out
+}
+
+fn struct_body(s: &Struct, fmt: Format, depth: usize) -> String {
+    let mut out = String::new();
+    for (name, v) in s.fields() {
+        match v {
+            Value::Struct(inner) => {
+                out.push_str(&" ".repeat(depth));
+                out.push_str(&format!(
+                    "{name} =\n\n{}  scalar structure containing the fields:\n\n{}\n",
+                    " ".repeat(depth),
+                    struct_body(inner, fmt, depth + 4)
+                ));
+            }
+            _ => {
+                let shown = display(name, v, fmt);
+                out.push_str(&indent(shown.trim_end_matches('\n'), depth));
+                out.push('\n');
+                if shown.ends_with("\n\n") {
+                    out.push('\n');
+                }
+            }
+        }
+    }
+    out
+}

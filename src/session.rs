@@ -1,0 +1,55 @@
+//! Running source text end to end: parse, run, render any error.
+//!
+//! Owns: the glue every front end shares (CLI, REPL, tests): one
+//! interpreter, a source text, and the error rendered against that text.
+//! It must not know about terminals or command-line options.
+
+use std::io::Write;
+
+use crate::diag::{self, Error};
+use crate::lang::Interp;
+use crate::syntax::parse_program;
+
+/// Parse and run `src` in `interp`.
+pub fn run_source(interp: &mut Interp, src: &str) -> Result<(), Error> {
+    let program = parse_program(src)?;
+    interp.run_program(&program)?;
+    Ok(())
+}
+
+/// Run `src` and, on error, return the rendered report (with a caret).
+pub fn run_and_render(interp: &mut Interp, src: &str, file: &str) -> Result<(), String> {
+    let r = run_source(interp, src);
+    let _ = interp.ctx.out.flush();
+    r.map_err(|e| diag::render(&e, src, file))
+}
+
+/// A `Write` that appends to a shared buffer, for capturing output.
+#[derive(Clone, Default)]
+pub struct SharedBuffer(pub std::rc::Rc<std::cell::RefCell<Vec<u8>>>);
+
+impl SharedBuffer {
+    /// Everything written so far, as text.
+    pub fn text(&self) -> String {
+        String::from_utf8_lossy(&self.0.borrow()).into_owned()
+    }
+}
+
+impl Write for SharedBuffer {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.borrow_mut().extend_from_slice(buf);
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Run code in a fresh interpreter and return (output, rendered error).
+pub fn eval_to_string(src: &str) -> (String, Option<String>) {
+    let buf = SharedBuffer::default();
+    let mut interp = Interp::new(Box::new(buf.clone()));
+    let err = run_and_render(&mut interp, src, "<input>").err();
+    (buf.text(), err)
+}
