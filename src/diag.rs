@@ -51,6 +51,8 @@ pub fn render(error: &Error, src: &str, file: &str) -> String {
     let (line, col) = lines.line_col(start);
     let text = lines.line_text(line);
     let gutter = line.to_string().len();
+    // Show at most a window of a very long line around the caret.
+    let (text, col) = window(text, col);
     out.push_str(&format!("{:gutter$}--> {file}:{line}:{col}\n", ""));
     out.push_str(&format!("{:gutter$} |\n", ""));
     out.push_str(&format!("{line} | {}\n", text.replace('\t', " ")));
@@ -64,9 +66,23 @@ pub fn render(error: &Error, src: &str, file: &str) -> String {
         "{:gutter$} | {}{}\n",
         "",
         " ".repeat(col - 1),
-        "^".repeat(width.min(200))
+        "^".repeat(width.min(text.chars().count().saturating_sub(col - 1).max(1)))
     ));
     out
+}
+
+/// A window of at most 100 characters of `text` around 1-based column `col`,
+/// and the caret's column within it.
+fn window(text: &str, col: usize) -> (String, usize) {
+    const WIDTH: usize = 100;
+    let n = text.chars().count();
+    if n <= WIDTH {
+        return (text.to_string(), col);
+    }
+    let start = col.saturating_sub(WIDTH / 2).min(n.saturating_sub(WIDTH));
+    let shown: String = text.chars().skip(start).take(WIDTH).collect();
+    let prefix = if start > 0 { "..." } else { "" };
+    (format!("{prefix}{shown}"), col - start + prefix.len())
 }
 
 /// The error as one JSON object: `{"message", "line", "column"}`.

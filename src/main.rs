@@ -7,13 +7,10 @@ mod repl;
 
 use std::process::ExitCode;
 
-/// Interpreting deeply nested (but legal) input recurses; give it room.
-const STACK_BYTES: usize = 256 << 20;
-
 fn main() -> ExitCode {
     let worker = std::thread::Builder::new()
         .name("odelab".into())
-        .stack_size(STACK_BYTES)
+        .stack_size(odelab::session::STACK_BYTES)
         .spawn(cli::main);
     match worker.map(|h| h.join()) {
         Ok(Ok(code)) => ExitCode::from(code),

@@ -46,10 +46,24 @@ impl Write for SharedBuffer {
     }
 }
 
-/// Run code in a fresh interpreter and return (output, rendered error).
+/// Stack for running user code: deep (but legal) nesting and recursion up
+/// to the recursion limit need more than a default thread's 2 MiB.
+pub const STACK_BYTES: usize = 256 << 20;
+
+/// Run code in a fresh interpreter, on a thread with a large stack, and
+/// return (output, rendered error).
 pub fn eval_to_string(src: &str) -> (String, Option<String>) {
-    let buf = SharedBuffer::default();
-    let mut interp = Interp::new(Box::new(buf.clone()));
-    let err = run_and_render(&mut interp, src, "<input>").err();
-    (buf.text(), err)
+    let src = src.to_string();
+    let worker = std::thread::Builder::new()
+        .stack_size(STACK_BYTES)
+        .spawn(move || {
+            let buf = SharedBuffer::default();
+            let mut interp = Interp::new(Box::new(buf.clone()));
+            let err = run_and_render(&mut interp, &src, "<input>").err();
+            (buf.text(), err)
+        });
+    match worker.map(|h| h.join()) {
+        Ok(Ok(result)) => result,
+        _ => (String::new(), Some("error: internal error (the interpreter thread failed)\n".into())),
+    }
 }

@@ -192,6 +192,16 @@ fn complex_parts(re: f64, im: f64, lay_re: Layout, lay_im: Layout, pad: bool) ->
     }
 }
 
+/// A complex scalar: the real part keeps its sign slot (` 3 + 4i`).
+fn complex_scalar(re: f64, im: f64, lay_re: Layout, lay_im: Layout) -> String {
+    let text = complex_parts(re, im, lay_re, lay_im, false);
+    if re < 0.0 || re.is_nan() {
+        text
+    } else {
+        format!(" {text}")
+    }
+}
+
 fn layouts_complex(a: &Array, fmt: Format, scalar: bool) -> (Layout, Layout) {
     let re = a.re();
     let im: Vec<f64> = a.im().map_or(vec![0.0; re.len()], |v| v.to_vec());
@@ -225,14 +235,14 @@ fn matrix_body(a: &Array, fmt: Format) -> String {
             })
             .collect();
         let w = cells.iter().map(|s| s.len()).max().unwrap_or(0);
-        (cells, w + 3)
+        (cells, w + 2)
     } else if a.class() == NumClass::Logical {
         let cells: Vec<String> = a.re().iter().map(|v| format!("{}", *v as i64)).collect();
         (cells, 3)
     } else {
         let lay = layout(a.re(), fmt, false);
         let cells: Vec<String> = a.re().iter().map(|&v| number(v, lay)).collect();
-        let sep = if matches!(lay, Layout::Exp { .. }) { 3 } else { 2 };
+        let sep = 2;
         let w = width(lay).max(cells.iter().map(|s| s.len()).max().unwrap_or(0));
         (cells, w + sep)
     };
@@ -281,7 +291,7 @@ pub fn disp(v: &Value, fmt: Format) -> String {
         Value::Complex(c) => {
             let a = Array::complex(1, 1, vec![c.re], vec![c.im]);
             let (lr, li) = layouts_complex(&a, fmt, true);
-            format!("{}\n", complex_parts(c.re, c.im, lr, li, false))
+            format!("{}\n", complex_scalar(c.re, c.im, lr, li))
         }
         Value::Array(a) => {
             if a.is_empty() {
@@ -309,9 +319,7 @@ pub fn display(name: &str, v: &Value, fmt: Format) -> String {
         Value::Complex(c) => {
             let a = Array::complex(1, 1, vec![c.re], vec![c.im]);
             let (lr, li) = layouts_complex(&a, fmt, true);
-            let text = complex_parts(c.re, c.im, lr, li, false);
-            let pad = if c.re < 0.0 { "" } else { " " };
-            format!("{name} = {pad}{text}\n")
+            format!("{name} = {}\n", complex_scalar(c.re, c.im, lr, li))
         }
         Value::Array(a) => {
             if a.is_empty() {

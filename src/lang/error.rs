@@ -123,8 +123,9 @@ pub enum ErrorKind {
 /// A run-time error and where it happened.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EvalError {
-    /// What went wrong.
-    pub kind: ErrorKind,
+    /// What went wrong (boxed so that `Result<Value, EvalError>` stays
+    /// small on the interpreter's hot path).
+    pub kind: Box<ErrorKind>,
     /// Where, when known.
     pub span: Option<Span>,
 }
@@ -139,7 +140,7 @@ impl std::error::Error for EvalError {}
 
 impl From<ErrorKind> for EvalError {
     fn from(kind: ErrorKind) -> Self {
-        EvalError { kind, span: None }
+        EvalError { kind: Box::new(kind), span: None }
     }
 }
 
@@ -154,7 +155,7 @@ impl EvalError {
 
     /// MATLAB's message identifier, as `err.identifier` shows it.
     pub fn identifier(&self) -> String {
-        match &self.kind {
+        match self.kind.as_ref() {
             ErrorKind::User { identifier, .. } => identifier.clone(),
             ErrorKind::Undefined { .. } => "MATLAB:UndefinedFunction".into(),
             ErrorKind::IndexOutOfBounds { .. } | ErrorKind::IndexOutOfBoundsAt { .. } => {

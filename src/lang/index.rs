@@ -89,7 +89,7 @@ pub fn to_sub(v: &Value) -> EvalResult<Sub> {
 
 #[inline]
 fn position(x: f64) -> EvalResult<usize> {
-    if x >= 1.0 && x.fract() == 0.0 && x <= 9.007_199_254_740_992e15 {
+    if x >= 1.0 && x <= 9.007_199_254_740_992e15 && (x as u64) as f64 == x {
         Ok(x as usize - 1)
     } else {
         Err(ErrorKind::BadIndex.into())

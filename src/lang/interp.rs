@@ -381,7 +381,7 @@ impl Interp {
                 handler,
             } => match self.exec_block(frame, body) {
                 Ok(flow) => return Ok(flow),
-                Err(e) if e.kind == ErrorKind::Interrupted => return Err(e),
+                Err(e) if *e.kind == ErrorKind::Interrupted => return Err(e),
                 Err(e) => {
                     if let Some(t) = catch_var {
                         let err = error_struct(&e);
@@ -583,7 +583,7 @@ impl Interp {
                         let k = self.eval(frame, arg)?;
                         if let (Value::Num(x), Some(Value::Array(a))) = (&k, &frame[*slot]) {
                             let i = *x as usize;
-                            if *x >= 1.0 && x.fract() == 0.0 && i <= a.len()
+                            if *x >= 1.0 && i as f64 == *x && i <= a.len()
                                 && a.class() == NumClass::Double
                                 && !a.is_complex()
                             {
@@ -1033,7 +1033,7 @@ impl Interp {
                     if let Value::Num(kf) = k {
                         if let Some(Value::Array(a)) = &mut frame[*s] {
                             if let Some(arr) = Rc::get_mut(a) {
-                                if kf >= 1.0 && kf.fract() == 0.0 && arr.class() == NumClass::Double && !arr.is_complex() {
+                                if kf >= 1.0 && kf < 9.0e15 && (kf as usize) as f64 == kf && arr.class() == NumClass::Double && !arr.is_complex() {
                                     let i = kf as usize - 1;
                                     if i < arr.len() {
                                         arr.re_mut()[i] = *x;

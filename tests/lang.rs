@@ -1,0 +1,208 @@
+//! The language end to end: source text in, displayed text out.
+//!
+//! Every expected output below was produced by GNU Octave 7.3 running the
+//! same code (`octave --no-gui -q`), or derived by hand where noted.
+
+use odelab::session::eval_to_string;
+
+fn check(src: &str, expected: &str) {
+    let (out, err) = eval_to_string(src);
+    assert_eq!(err, None, "unexpected error for {src:?}");
+    assert_eq!(out, expected, "output of {src:?}");
+}
+
+fn check_error(src: &str, message: &str) {
+    let (_, err) = eval_to_string(src);
+    let err = err.unwrap_or_else(|| panic!("expected an error for {src:?}"));
+    assert!(err.contains(message), "error for {src:?} was {err:?}, wanted {message:?}");
+}
+
+#[test]
+fn scalars_display_like_octave() {
+    check("x = 5", "x = 5\n");
+    check("y = 1.5", "y = 1.5000\n");
+    check("z = 123456.7", "z = 1.2346e+05\n");
+    check("w = 1234.5", "w = 1234.5\n");
+    check("d = -0.001234", "d = -1.2340e-03\n");
+    check("a2 = 0.01234", "a2 = 0.012340\n");
+    check("b1 = 1/3", "b1 = 0.3333\n");
+    check("b3 = NaN", "b3 = NaN\n");
+    check("b4 = -Inf", "b4 = -Inf\n");
+    check("i3 = 1234567", "i3 = 1234567\n");
+    check("i4 = 99999999", "i4 = 1.0000e+08\n");
+    check("v = true", "v = 1\n");
+    check("z1 = 3+4i", "z1 =  3 + 4i\n");
+    check("d5 = 0.5+2i", "d5 =  0.5000 + 2.0000i\n");
+    check("t = 'abc'", "t = abc\n");
+    check("u = []", "u = [](0x0)\n");
+    check("k = 1:0", "k = [](1x0)\n");
+    check("3 + 4", "ans = 7\n");
+}
+
+#[test]
+fn format_long() {
+    check("format long\nl1 = pi", "l1 = 3.141592653589793\n");
+    check("format long\nl5 = 1/3", "l5 = 0.333333333333333\n");
+    check("format long\nl6 = 12345.678", "l6 = 12345.67800000000\n");
+    check("format long\nl2 = 0.01234", "l2 = 1.234000000000000e-02\n");
+}
+
+#[test]
+fn matrices_display_like_octave() {
+    check("a = [1 2; 3 4]", "a =\n\n   1   2\n   3   4\n\n");
+    check("b = [1 2.5; -3 4]", "b =\n\n   1.0000   2.5000\n  -3.0000   4.0000\n\n");
+    check("c = [1 1000.5]", "c =\n\n   1.0000e+00   1.0005e+03\n\n");
+    check("b9 = [100.5 2]", "b9 =\n\n   100.5000     2.0000\n\n");
+    check("c3 = [-1 -2]", "c3 =\n\n  -1  -2\n\n");
+    check("b5 = [1 NaN]", "b5 =\n\n     1   NaN\n\n");
+    check("c5 = [0.5; -0.25]", "c5 =\n\n   0.5000\n  -0.2500\n\n");
+    check("c6 = 1:10", "c6 =\n\n    1    2    3    4    5    6    7    8    9   10\n\n");
+    check("i6 = [99999 -2]", "i6 =\n\n   99999      -2\n\n");
+    check("d2 = [1 2; 3 4] == [1 0; 3 0]", "d2 =\n\n  1  0\n  1  0\n\n");
+    check("z2 = [1+2i 3-4i]", "z2 =\n\n   1 + 2i   3 - 4i\n\n");
+    check(
+        "i7 = 1:20",
+        "i7 =\n\n Columns 1 through 16:\n\n    1    2    3    4    5    6    7    8    9   10   11   12   13   14   15   16\n\n Columns 17 through 20:\n\n   17   18   19   20\n\n",
+    );
+}
+
+#[test]
+fn other_values_display_like_octave() {
+    check("f = @(t,y) t+y", "f =\n\n@(t, y) t + y\n\n");
+    check("f = @(t,y)[y(2); -16*y(1)]", "f =\n\n@(t, y) [y(2); -16 * y(1)]\n\n");
+    check("h = @sin", "h = @sin\n");
+    check(
+        "s.a = 1; s.b = 'hi'; s",
+        "s =\n\n  scalar structure containing the fields:\n\n    a = 1\n    b = hi\n\n",
+    );
+    check("r = {1, 'a'}", "r =\n{\n  [1,1] = 1\n  [1,2] = a\n}\n\n");
+}
+
+#[test]
+fn disp_forms() {
+    check("disp(pi)", "3.1416\n");
+    check("disp([1 2 3])", "   1   2   3\n");
+    check("disp([1.5 2])", "   1.5000   2.0000\n");
+    check("disp('hi')", "hi\n");
+}
+
+#[test]
+fn precedence_follows_matlab() {
+    check("disp(-2^2)", "-4\n");
+    check("disp(2^3^2)", "64\n");
+    check("disp(2^-2)", "0.2500\n");
+    check("disp(2^-2^3)", "0.015625\n");
+    check("disp(1:3 == 1:3)", "  1  1  1\n");
+    check("disp([1 -2])", "   1  -2\n");
+    check("disp([1 - 2])", "-1\n");
+    check("a = [1 2]; disp([a' a'])", "   1   1\n   2   2\n");
+    check("disp(~0 + 1)", "2\n");
+}
+
+#[test]
+fn seed_euler_loop_matches_octave() {
+    // The seed's Euler loop for y' = t + y, y(0) = 6, h = 0.001 on [0, 1]
+    // (its `T(1)=t(0)` typo fixed). Octave prints the same two numbers; the
+    // exact solution is 7e^t - t - 1, so y(1) = 7e - 2 = 17.027972799213...
+    let src = "f=@(t,y)t+y;\nt0=0;\ny0=6;\nh=0.001;\ntn=1;\nn=(tn-t0)/h;\nT(1)=t0;\nY(1)=y0;\nfor i=2:n+1\nY(i)= Y(i-1)+ h*feval(f,T(i-1),Y(i-1));\nT(i)=T(i-1)+h;\nend\nprintf('%.12f\\n', Y(end))\nprintf('%.12f\\n', 7*exp(1)-1-1)\ndisp(numel(T))";
+    check(src, "17.018467525651\n17.027972799213\n1001\n");
+}
+
+#[test]
+fn growth_pattern_and_ranges() {
+    check("X = []; x = 0;\nfor t = 0:0.01:10; X = [X x]; x = x + 1; end\ndisp(size(X))", "      1   1001\n");
+    check("disp(numel(0:0.1:1))", "11\n");
+    check("x = 0:0.1:1; printf('%.17g\\n', x(end))", "1\n");
+    check("x(end+1) = 7", "x = 7\n");
+    check("x = 5; x(3) = 1", "x =\n\n   5   0   1\n\n");
+    check("A = eye(2); A(3, 3) = 9", "A =\n\n   1   0   0\n   0   1   0\n   0   0   9\n\n");
+    check("x = 1:5; x(2) = []", "x =\n\n   1   3   4   5\n\n");
+    check("x = 1:5; x([1 end]) = []", "x =\n\n   2   3   4\n\n");
+}
+
+#[test]
+fn semi_implicit_euler_of_function_3() {
+    // Semi-implicit (symplectic) Euler for x'' + 16x = 0, x(0)=0, v(0)=6:
+    // v += -16 x h; x += v h. Values from Octave running the same loop.
+    let src = "h = 0.01; x = 0; v = 6;\nfor k = 1:100\n  v = v - 16*x*h;\n  x = x + v*h;\nend\nprintf('%.10f %.10f\\n', x, v)";
+    let (out, err) = eval_to_string(src);
+    assert_eq!(err, None);
+    // Exact solution at t = 1: x = 1.5 sin 4 = -1.1352..., v = 6 cos 4 = -3.9218...;
+    // symplectic Euler stays within O(h) of it.
+    let nums: Vec<f64> = out.split_whitespace().map(|s| s.parse().unwrap()).collect();
+    assert!((nums[0] - 1.5 * 4f64.sin()).abs() < 0.05, "{out}");
+    assert!((nums[1] - 6.0 * 4f64.cos()).abs() < 0.2, "{out}");
+}
+
+#[test]
+fn local_functions_like_the_two_mass_rhs() {
+    let src = "y = masses(0, [1; 0; 0; 0]);\ndisp(y')\nfunction dy = masses(t, y)\n  m1 = 1; m2 = 2; k1 = 10; k2 = 20;\n  dy = zeros(4, 1);\n  dy(1) = y(3);\n  dy(2) = y(4);\n  dy(3) = (-(k1 + k2)*y(1) + k2*y(2))/m1;\n  dy(4) = (k2*y(1) - k2*y(2))/m2;\nend\n";
+    // By hand: dy = [0; 0; -30; 10].
+    check(src, "    0    0  -30   10\n");
+}
+
+#[test]
+fn control_flow() {
+    check("s = 0; for k = 1:10, if mod(k, 2) == 0, continue; end; s = s + k; end; disp(s)", "25\n");
+    check("k = 0; while true; k = k + 1; if k >= 5, break; end; end; disp(k)", "5\n");
+    check("x = 'b'; switch x; case 'a'; disp(1); case {'b', 'c'}; disp(2); otherwise; disp(3); end", "2\n");
+    check("try; error('my:id', 'bad %d', 3); catch e; disp(e.message); disp(e.identifier); end", "bad 3\nmy:id\n");
+    check("[m, i] = size(ones(2, 3)); disp([m i])", "   2   3\n");
+    check("f = @(x) x.^2; g = @(h, v) h(v) + 1; disp(g(f, 3))", "10\n");
+    check("a = 2; f = @(x) a*x; a = 100; disp(f(3))", "6\n");
+}
+
+#[test]
+fn strings_and_printf() {
+    check("fprintf('%d apples and %s\\n', 3, 'pears')", "3 apples and pears\n");
+    check("fprintf('%5.2f|', [1 2 3]); fprintf('\\n')", " 1.00| 2.00| 3.00|\n");
+    check("disp(sprintf('%d', 1.5))", "1.500000e+00\n");
+    check("disp(num2str(pi))", "3.1416\n");
+    check("disp(num2str(100))", "100\n");
+    check("disp(mat2str([1 2; 3 4]))", "[1 2;3 4]\n");
+    check("x = 'it''s'", "x = it's\n");
+}
+
+#[test]
+fn linear_solve_and_matrix_power() {
+    check("A = [2 1; 1 3]; b = [3; 5]; x = A\\b; printf('%.12g %.12g\\n', x)", "0.8 1.4\n");
+    check("disp([1 1; 0 1]^3)", "   1   3\n   0   1\n");
+    check("disp(sqrt(-4))", " 0 + 2i\n");
+    check("x = sqrt(-4)", "x =  0 + 2i\n");
+}
+
+#[test]
+fn run_time_errors_name_the_problem() {
+    check_error("xx + 1", "Undefined function or variable 'xx'.");
+    check_error("x = [1 2 3]; x(4)", "Index exceeds the number of array elements (3).");
+    check_error("x = [1 2 3]; x(0)", "Array indices must be positive integers or logical values.");
+    check_error("x = [1 2 3]; x(1.5)", "Array indices must be positive integers or logical values.");
+    check_error("[1 2; 3]", "Dimensions of arrays being concatenated are not consistent.");
+    check_error("sin(1, 2)", "Too many input arguments.");
+    check_error("function r = f(x)\nr = f(x);\nend\nf(1)", "Maximum recursion limit");
+    check_error("[1 2] + [1 2 3]", "incompatible sizes");
+    check_error("[1 2] * [3 4]", "Incorrect dimensions for matrix multiplication");
+    check_error("A = ones(2); A(7) = 1", "ambiguous dimension");
+    check_error("zeros(1e6, 1e6)", "exceeds the limit");
+    check_error("x = 1:1e12;", "exceeds the limit");
+}
+
+#[test]
+fn parse_errors_point_at_the_problem() {
+    check_error("[1 2", "expected `]` to close `[` at 1:1");
+    check_error("1 +* 2", "unexpected `*`");
+    check_error("x = 'abc", "unterminated string");
+    check_error("if 1\nx = 2", "expected `end` to close `if` at 1:1");
+    let deep = format!("{}1{}", "(".repeat(100_000), ")".repeat(100_000));
+    check_error(&deep, "nesting too deep");
+    let unary = format!("{}1", "-".repeat(100_000));
+    check_error(&unary, "too many operators in a row");
+}
+
+#[test]
+fn caret_is_under_the_problem() {
+    let (_, err) = eval_to_string("y = 1;\nz = y + qq;");
+    let err = err.unwrap_or_default();
+    assert!(err.contains("--> <input>:2:9"), "{err}");
+    assert!(err.contains("2 | z = y + qq;\n  |         ^^\n"), "{err}");
+}
