@@ -1,0 +1,103 @@
+//! The `odelab` binary: exit codes, where output goes, error reports.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn odelab(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_odelab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the odelab binary runs");
+    if let Some(mut input) = child.stdin.take() {
+        let _ = input.write_all(stdin.as_bytes());
+    }
+    let out = child.wait_with_output().expect("odelab finishes");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn eval_prints_like_the_repl() {
+    let (code, out, _) = odelab(&["-e", "x = 3/2*2, y = [1 2 3];, disp(y)"], "");
+    assert_eq!(code, 0);
+    assert_eq!(out, "x = 3\n   1   2   3\n");
+}
+
+#[test]
+fn script_on_stdin_runs() {
+    let (code, out, _) = odelab(&[], "a = 2;\nb = a^10\n");
+    assert_eq!(code, 0);
+    assert_eq!(out, "b = 1024\n");
+}
+
+#[test]
+fn run_error_exits_1_with_caret() {
+    let (code, _, err) = odelab(&["-e", "y = 1;\nz = y + qq;"], "");
+    assert_eq!(code, 1);
+    assert!(err.contains("error: Undefined function or variable 'qq'."), "{err}");
+    assert!(err.contains("--> <-e>:2:9"), "{err}");
+    assert!(err.contains("  |         ^^"), "{err}");
+}
+
+#[test]
+fn malformed_input_is_an_error_not_a_crash() {
+    for src in ["[1 2", "1 +* 2", "x = 'abc", "x(0)", "x = 1; x(1.5)", "undefined_thing", "f(", ")", "end", "if", "for i", "@", "[1 2; 3]", "a.b.c = 1; a.b(", "x = 1\u{0}", "'''"] {
+        // Through standard input, which (unlike arguments) may hold NUL.
+        let (code, _, err) = odelab(&[], src);
+        assert_eq!(code, 1, "exit code for {src:?}: {err}");
+        assert!(err.starts_with("error: "), "report for {src:?}: {err}");
+        assert!(!err.contains("panicked"), "panic for {src:?}: {err}");
+    }
+}
+
+#[test]
+fn deep_nesting_is_refused_cleanly() {
+    let deep = format!("x = {}1{}", "(".repeat(100_000), ")".repeat(100_000));
+    let (code, _, err) = odelab(&[], &deep);
+    assert_eq!(code, 1);
+    assert!(err.contains("nesting too deep"), "{err}");
+    // Nesting below the limit still works.
+    let ok = format!("disp({}1{})", "(".repeat(200), ")".repeat(200));
+    let (code, out, err) = odelab(&["-e", &ok], "");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out, "1\n");
+}
+
+#[test]
+fn long_sums_do_not_overflow_the_stack() {
+    let sum = format!("disp({})", vec!["1"; 1500].join("+"));
+    let (code, out, err) = odelab(&["-e", &sum], "");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out, "1500\n");
+}
+
+#[test]
+fn run_reports_every_failing_script() {
+    let dir = std::env::temp_dir().join(format!("odelab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    std::fs::write(dir.join("a.m"), "error('first');\n").expect("write");
+    std::fs::write(dir.join("b.m"), "disp(2)\n").expect("write");
+    std::fs::write(dir.join("c.m"), "undefined_c\n").expect("write");
+    let (code, out, err) = odelab(&["run", dir.to_str().unwrap_or(".")], "");
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(code, 1);
+    assert_eq!(out, "2\n");
+    assert!(err.contains("error: first"), "{err}");
+    assert!(err.contains("'undefined_c'"), "{err}");
+    assert!(err.contains("2 of 3 scripts failed"), "{err}");
+}
+
+#[test]
+fn bad_usage_exits_2() {
+    let (code, _, _) = odelab(&["--no-such-flag"], "");
+    assert_eq!(code, 2);
+    let (code, _, err) = odelab(&["run", "/no/such/file.m"], "");
+    assert_eq!(code, 2);
+    assert!(err.contains("no such file"), "{err}");
+}
