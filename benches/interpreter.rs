@@ -5,6 +5,7 @@
 //! compiling included.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use odelab::diag::Report;
 use odelab::lang::Interp;
 
 const EULER: &str = "h = 1e-6;\nn = 1/h;\nT(1) = 0;\nY(1) = 6;\nfor i = 2:n\n  Y(i) = Y(i-1) + h*(T(i-1) + Y(i-1));\n  T(i) = T(i-1) + h;\nend\n";

@@ -20,7 +20,11 @@ pub const EXIT_FAILED: u8 = 1;
 pub const EXIT_USAGE: u8 = 2;
 
 #[derive(Parser)]
-#[command(name = "odelab", version, about = "A symbolic + numeric teaching engine for differential equations in mechanical vibrations")]
+#[command(
+    name = "odelab",
+    version,
+    about = "A symbolic + numeric teaching engine for differential equations in mechanical vibrations"
+)]
 struct Cli {
     /// Run CODE and print like the REPL.
     #[arg(short = 'e', long = "eval", value_name = "CODE")]
@@ -146,7 +150,12 @@ fn run_paths(paths: &[PathBuf], _out: &Path) -> u8 {
     if failed.is_empty() {
         EXIT_OK
     } else {
-        eprintln!("odelab: {} of {} scripts failed: {}", failed.len(), files.len(), failed.join(", "));
+        eprintln!(
+            "odelab: {} of {} scripts failed: {}",
+            failed.len(),
+            files.len(),
+            failed.join(", ")
+        );
         EXIT_FAILED
     }
 }

@@ -7,40 +7,18 @@
 //! transcripts and must be plain, stable text with no colour codes. It must
 //! not decide what is an error.
 
-use crate::lang::EvalError;
-use crate::syntax::{LineIndex, Span, SyntaxError};
+use crate::syntax::{LineIndex, Span};
 
-/// Any error a script can end with.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum Error {
-    /// The text could not be parsed.
-    #[error("{0}")]
-    Syntax(#[from] SyntaxError),
-    /// Running it failed.
-    #[error("{0}")]
-    Eval(#[from] EvalError),
-}
-
-impl Error {
-    /// Where the error points, when known.
-    pub fn span(&self) -> Option<Span> {
-        match self {
-            Error::Syntax(e) => Some(e.span),
-            Error::Eval(e) => e.span,
-        }
-    }
-
+/// What `diag` needs of an error: its sentence and where it points.
+pub trait Report {
     /// The sentence for the user.
-    pub fn message(&self) -> String {
-        match self {
-            Error::Syntax(e) => format!("parse error: {}", e.message),
-            Error::Eval(e) => e.to_string(),
-        }
-    }
+    fn message(&self) -> String;
+    /// Where the caret goes, when known.
+    fn span(&self) -> Option<Span>;
 }
 
 /// Render an error with its location and a caret line.
-pub fn render(error: &Error, src: &str, file: &str) -> String {
+pub fn render(error: &dyn Report, src: &str, file: &str) -> String {
     let mut out = format!("error: {}\n", error.message());
     let Some(span) = error.span() else {
         return out;
@@ -86,7 +64,7 @@ fn window(text: &str, col: usize) -> (String, usize) {
 }
 
 /// The error as one JSON object: `{"message", "line", "column"}`.
-pub fn render_json(error: &Error, src: &str) -> String {
+pub fn render_json(error: &dyn Report, src: &str) -> String {
     let (line, col) = match error.span() {
         Some(s) => LineIndex::new(src).line_col(s.start as usize),
         None => (0, 0),

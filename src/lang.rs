@@ -4,10 +4,10 @@
 //! Owns: everything that runs user code. It must not parse text itself
 //! (that is `syntax`) or render errors (that is `diag`).
 
+pub mod args;
 pub mod array;
 pub mod builtins;
 pub mod compile;
-pub mod args;
 pub mod concat;
 pub mod display;
 pub mod error;

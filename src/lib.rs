@@ -21,7 +21,7 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod syntax;
 pub mod diag;
 pub mod lang;
 pub mod session;
+pub mod syntax;

@@ -26,7 +26,12 @@ struct Completion {
 impl Completer for Completion {
     type Candidate = Pair;
 
-    fn complete(&self, line: &str, pos: usize, _: &Context<'_>) -> rustyline::Result<(usize, Vec<Pair>)> {
+    fn complete(
+        &self,
+        line: &str,
+        pos: usize,
+        _: &Context<'_>,
+    ) -> rustyline::Result<(usize, Vec<Pair>)> {
         let start = line[..pos]
             .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
             .map_or(0, |k| k + 1);
@@ -42,7 +47,16 @@ impl Completer for Completion {
             .collect();
         names.sort();
         names.dedup();
-        Ok((start, names.into_iter().map(|n| Pair { display: n.clone(), replacement: n }).collect()))
+        Ok((
+            start,
+            names
+                .into_iter()
+                .map(|n| Pair {
+                    display: n.clone(),
+                    replacement: n,
+                })
+                .collect(),
+        ))
     }
 }
 
@@ -59,7 +73,8 @@ fn incomplete(src: &str) -> bool {
         Ok(_) => false,
         Err(e) => {
             let at_end = e.span.start as usize >= src.trim_end().len();
-            (e.message.starts_with("expected `end` to close") || e.message.starts_with("expected `") && e.message.contains("to close"))
+            (e.message.starts_with("expected `end` to close")
+                || e.message.starts_with("expected `") && e.message.contains("to close"))
                 && (at_end || e.message.contains("to close `"))
                 && !e.message.contains("found")
         }
@@ -80,12 +95,17 @@ pub fn run() -> u8 {
             return crate::cli::EXIT_USAGE;
         }
     };
-    editor.set_helper(Some(Completion { variables: variables.clone() }));
+    editor.set_helper(Some(Completion {
+        variables: variables.clone(),
+    }));
     let history = history_path();
     if let Some(h) = &history {
         let _ = editor.load_history(h);
     }
-    println!("odelab {} — type `help NAME` for help, Ctrl-D to quit.", env!("CARGO_PKG_VERSION"));
+    println!(
+        "odelab {} — type `help NAME` for help, Ctrl-D to quit.",
+        env!("CARGO_PKG_VERSION")
+    );
     let mut interp = Interp::new(Box::new(std::io::stdout()));
     let mut pending = String::new();
     loop {
@@ -99,7 +119,8 @@ pub fn run() -> u8 {
                 }
                 let src = std::mem::take(&mut pending);
                 let _ = editor.add_history_entry(src.trim_end());
-                odelab::lang::interp::INTERRUPTED.store(false, std::sync::atomic::Ordering::Relaxed);
+                odelab::lang::interp::INTERRUPTED
+                    .store(false, std::sync::atomic::Ordering::Relaxed);
                 if let Err(e) = odelab::session::run_source(&mut interp, &src) {
                     let _ = interp.ctx.out.flush();
                     eprint!("{}", diag::render(&e, &src, "<repl>"));

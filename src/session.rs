@@ -6,9 +6,36 @@
 
 use std::io::Write;
 
-use crate::diag::{self, Error};
-use crate::lang::Interp;
-use crate::syntax::parse_program;
+use crate::diag::{self, Report};
+use crate::lang::{EvalError, Interp};
+use crate::syntax::{parse_program, Span, SyntaxError};
+
+/// Any error a script can end with.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// The text could not be parsed.
+    #[error("{0}")]
+    Syntax(#[from] SyntaxError),
+    /// Running it failed.
+    #[error("{0}")]
+    Eval(#[from] EvalError),
+}
+
+impl Report for Error {
+    fn span(&self) -> Option<Span> {
+        match self {
+            Error::Syntax(e) => Some(e.span),
+            Error::Eval(e) => e.span,
+        }
+    }
+
+    fn message(&self) -> String {
+        match self {
+            Error::Syntax(e) => format!("parse error: {}", e.message),
+            Error::Eval(e) => e.to_string(),
+        }
+    }
+}
 
 /// Parse and run `src` in `interp`.
 pub fn run_source(interp: &mut Interp, src: &str) -> Result<(), Error> {
@@ -64,6 +91,9 @@ pub fn eval_to_string(src: &str) -> (String, Option<String>) {
         });
     match worker.map(|h| h.join()) {
         Ok(Ok(result)) => result,
-        _ => (String::new(), Some("error: internal error (the interpreter thread failed)\n".into())),
+        _ => (
+            String::new(),
+            Some("error: internal error (the interpreter thread failed)\n".into()),
+        ),
     }
 }

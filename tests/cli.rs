@@ -40,14 +40,34 @@ fn script_on_stdin_runs() {
 fn run_error_exits_1_with_caret() {
     let (code, _, err) = odelab(&["-e", "y = 1;\nz = y + qq;"], "");
     assert_eq!(code, 1);
-    assert!(err.contains("error: Undefined function or variable 'qq'."), "{err}");
+    assert!(
+        err.contains("error: Undefined function or variable 'qq'."),
+        "{err}"
+    );
     assert!(err.contains("--> <-e>:2:9"), "{err}");
     assert!(err.contains("  |         ^^"), "{err}");
 }
 
 #[test]
 fn malformed_input_is_an_error_not_a_crash() {
-    for src in ["[1 2", "1 +* 2", "x = 'abc", "x(0)", "x = 1; x(1.5)", "undefined_thing", "f(", ")", "end", "if", "for i", "@", "[1 2; 3]", "a.b.c = 1; a.b(", "x = 1\u{0}", "'''"] {
+    for src in [
+        "[1 2",
+        "1 +* 2",
+        "x = 'abc",
+        "x(0)",
+        "x = 1; x(1.5)",
+        "undefined_thing",
+        "f(",
+        ")",
+        "end",
+        "if",
+        "for i",
+        "@",
+        "[1 2; 3]",
+        "a.b.c = 1; a.b(",
+        "x = 1\u{0}",
+        "'''",
+    ] {
         // Through standard input, which (unlike arguments) may hold NUL.
         let (code, _, err) = odelab(&[], src);
         assert_eq!(code, 1, "exit code for {src:?}: {err}");

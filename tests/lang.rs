@@ -14,7 +14,10 @@ fn check(src: &str, expected: &str) {
 fn check_error(src: &str, message: &str) {
     let (_, err) = eval_to_string(src);
     let err = err.unwrap_or_else(|| panic!("expected an error for {src:?}"));
-    assert!(err.contains(message), "error for {src:?} was {err:?}, wanted {message:?}");
+    assert!(
+        err.contains(message),
+        "error for {src:?} was {err:?}, wanted {message:?}"
+    );
 }
 
 #[test]
@@ -50,15 +53,24 @@ fn format_long() {
 #[test]
 fn matrices_display_like_octave() {
     check("a = [1 2; 3 4]", "a =\n\n   1   2\n   3   4\n\n");
-    check("b = [1 2.5; -3 4]", "b =\n\n   1.0000   2.5000\n  -3.0000   4.0000\n\n");
+    check(
+        "b = [1 2.5; -3 4]",
+        "b =\n\n   1.0000   2.5000\n  -3.0000   4.0000\n\n",
+    );
     check("c = [1 1000.5]", "c =\n\n   1.0000e+00   1.0005e+03\n\n");
     check("b9 = [100.5 2]", "b9 =\n\n   100.5000     2.0000\n\n");
     check("c3 = [-1 -2]", "c3 =\n\n  -1  -2\n\n");
     check("b5 = [1 NaN]", "b5 =\n\n     1   NaN\n\n");
     check("c5 = [0.5; -0.25]", "c5 =\n\n   0.5000\n  -0.2500\n\n");
-    check("c6 = 1:10", "c6 =\n\n    1    2    3    4    5    6    7    8    9   10\n\n");
+    check(
+        "c6 = 1:10",
+        "c6 =\n\n    1    2    3    4    5    6    7    8    9   10\n\n",
+    );
     check("i6 = [99999 -2]", "i6 =\n\n   99999      -2\n\n");
-    check("d2 = [1 2; 3 4] == [1 0; 3 0]", "d2 =\n\n  1  0\n  1  0\n\n");
+    check(
+        "d2 = [1 2; 3 4] == [1 0; 3 0]",
+        "d2 =\n\n  1  0\n  1  0\n\n",
+    );
     check("z2 = [1+2i 3-4i]", "z2 =\n\n   1 + 2i   3 - 4i\n\n");
     check(
         "i7 = 1:20",
@@ -69,7 +81,10 @@ fn matrices_display_like_octave() {
 #[test]
 fn other_values_display_like_octave() {
     check("f = @(t,y) t+y", "f =\n\n@(t, y) t + y\n\n");
-    check("f = @(t,y)[y(2); -16*y(1)]", "f =\n\n@(t, y) [y(2); -16 * y(1)]\n\n");
+    check(
+        "f = @(t,y)[y(2); -16*y(1)]",
+        "f =\n\n@(t, y) [y(2); -16 * y(1)]\n\n",
+    );
     check("h = @sin", "h = @sin\n");
     check(
         "s.a = 1; s.b = 'hi'; s",
@@ -110,12 +125,18 @@ fn seed_euler_loop_matches_octave() {
 
 #[test]
 fn growth_pattern_and_ranges() {
-    check("X = []; x = 0;\nfor t = 0:0.01:10; X = [X x]; x = x + 1; end\ndisp(size(X))", "      1   1001\n");
+    check(
+        "X = []; x = 0;\nfor t = 0:0.01:10; X = [X x]; x = x + 1; end\ndisp(size(X))",
+        "      1   1001\n",
+    );
     check("disp(numel(0:0.1:1))", "11\n");
     check("x = 0:0.1:1; printf('%.17g\\n', x(end))", "1\n");
     check("x(end+1) = 7", "x = 7\n");
     check("x = 5; x(3) = 1", "x =\n\n   5   0   1\n\n");
-    check("A = eye(2); A(3, 3) = 9", "A =\n\n   1   0   0\n   0   1   0\n   0   0   9\n\n");
+    check(
+        "A = eye(2); A(3, 3) = 9",
+        "A =\n\n   1   0   0\n   0   1   0\n   0   0   9\n\n",
+    );
     check("x = 1:5; x(2) = []", "x =\n\n   1   3   4   5\n\n");
     check("x = 1:5; x([1 end]) = []", "x =\n\n   2   3   4\n\n");
 }
@@ -143,10 +164,22 @@ fn local_functions_like_the_two_mass_rhs() {
 
 #[test]
 fn control_flow() {
-    check("s = 0; for k = 1:10, if mod(k, 2) == 0, continue; end; s = s + k; end; disp(s)", "25\n");
-    check("k = 0; while true; k = k + 1; if k >= 5, break; end; end; disp(k)", "5\n");
-    check("x = 'b'; switch x; case 'a'; disp(1); case {'b', 'c'}; disp(2); otherwise; disp(3); end", "2\n");
-    check("try; error('my:id', 'bad %d', 3); catch e; disp(e.message); disp(e.identifier); end", "bad 3\nmy:id\n");
+    check(
+        "s = 0; for k = 1:10, if mod(k, 2) == 0, continue; end; s = s + k; end; disp(s)",
+        "25\n",
+    );
+    check(
+        "k = 0; while true; k = k + 1; if k >= 5, break; end; end; disp(k)",
+        "5\n",
+    );
+    check(
+        "x = 'b'; switch x; case 'a'; disp(1); case {'b', 'c'}; disp(2); otherwise; disp(3); end",
+        "2\n",
+    );
+    check(
+        "try; error('my:id', 'bad %d', 3); catch e; disp(e.message); disp(e.identifier); end",
+        "bad 3\nmy:id\n",
+    );
     check("[m, i] = size(ones(2, 3)); disp([m i])", "   2   3\n");
     check("f = @(x) x.^2; g = @(h, v) h(v) + 1; disp(g(f, 3))", "10\n");
     check("a = 2; f = @(x) a*x; a = 100; disp(f(3))", "6\n");
@@ -154,8 +187,14 @@ fn control_flow() {
 
 #[test]
 fn strings_and_printf() {
-    check("fprintf('%d apples and %s\\n', 3, 'pears')", "3 apples and pears\n");
-    check("fprintf('%5.2f|', [1 2 3]); fprintf('\\n')", " 1.00| 2.00| 3.00|\n");
+    check(
+        "fprintf('%d apples and %s\\n', 3, 'pears')",
+        "3 apples and pears\n",
+    );
+    check(
+        "fprintf('%5.2f|', [1 2 3]); fprintf('\\n')",
+        " 1.00| 2.00| 3.00|\n",
+    );
     check("disp(sprintf('%d', 1.5))", "1.500000e+00\n");
     check("disp(num2str(pi))", "3.1416\n");
     check("disp(num2str(100))", "100\n");
@@ -165,7 +204,10 @@ fn strings_and_printf() {
 
 #[test]
 fn linear_solve_and_matrix_power() {
-    check("A = [2 1; 1 3]; b = [3; 5]; x = A\\b; printf('%.12g %.12g\\n', x)", "0.8 1.4\n");
+    check(
+        "A = [2 1; 1 3]; b = [3; 5]; x = A\\b; printf('%.12g %.12g\\n', x)",
+        "0.8 1.4\n",
+    );
     check("disp([1 1; 0 1]^3)", "   1   3\n   0   1\n");
     check("disp(sqrt(-4))", " 0 + 2i\n");
     check("x = sqrt(-4)", "x =  0 + 2i\n");
@@ -174,14 +216,32 @@ fn linear_solve_and_matrix_power() {
 #[test]
 fn run_time_errors_name_the_problem() {
     check_error("xx + 1", "Undefined function or variable 'xx'.");
-    check_error("x = [1 2 3]; x(4)", "Index exceeds the number of array elements (3).");
-    check_error("x = [1 2 3]; x(0)", "Array indices must be positive integers or logical values.");
-    check_error("x = [1 2 3]; x(1.5)", "Array indices must be positive integers or logical values.");
-    check_error("[1 2; 3]", "Dimensions of arrays being concatenated are not consistent.");
+    check_error(
+        "x = [1 2 3]; x(4)",
+        "Index exceeds the number of array elements (3).",
+    );
+    check_error(
+        "x = [1 2 3]; x(0)",
+        "Array indices must be positive integers or logical values.",
+    );
+    check_error(
+        "x = [1 2 3]; x(1.5)",
+        "Array indices must be positive integers or logical values.",
+    );
+    check_error(
+        "[1 2; 3]",
+        "Dimensions of arrays being concatenated are not consistent.",
+    );
     check_error("sin(1, 2)", "Too many input arguments.");
-    check_error("function r = f(x)\nr = f(x);\nend\nf(1)", "Maximum recursion limit");
+    check_error(
+        "function r = f(x)\nr = f(x);\nend\nf(1)",
+        "Maximum recursion limit",
+    );
     check_error("[1 2] + [1 2 3]", "incompatible sizes");
-    check_error("[1 2] * [3 4]", "Incorrect dimensions for matrix multiplication");
+    check_error(
+        "[1 2] * [3 4]",
+        "Incorrect dimensions for matrix multiplication",
+    );
     check_error("A = ones(2); A(7) = 1", "ambiguous dimension");
     check_error("zeros(1e6, 1e6)", "exceeds the limit");
     check_error("x = 1:1e12;", "exceeds the limit");

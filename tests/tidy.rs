@@ -5,7 +5,10 @@
 use std::path::{Path, PathBuf};
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).expect("readable source tree").flatten() {
+    for entry in std::fs::read_dir(dir)
+        .expect("readable source tree")
+        .flatten()
+    {
         let p = entry.path();
         if p.is_dir() {
             rust_files(&p, out);
@@ -17,7 +20,10 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 
 fn sources() -> Vec<(PathBuf, String)> {
     let mut files = Vec::new();
-    rust_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut files);
+    rust_files(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut files,
+    );
     files.sort();
     files
         .into_iter()
@@ -31,19 +37,30 @@ fn sources() -> Vec<(PathBuf, String)> {
 #[test]
 fn every_file_starts_with_a_module_doc() {
     for (path, text) in sources() {
-        assert!(text.starts_with("//!"), "{} must begin with a //! doc saying what it owns", path.display());
+        assert!(
+            text.starts_with("//!"),
+            "{} must begin with a //! doc saying what it owns",
+            path.display()
+        );
     }
 }
 
 #[test]
 fn no_mod_rs() {
     for (path, _) in sources() {
-        assert_ne!(path.file_name().and_then(|n| n.to_str()), Some("mod.rs"), "use foo.rs + foo/: {}", path.display());
+        assert_ne!(
+            path.file_name().and_then(|n| n.to_str()),
+            Some("mod.rs"),
+            "use foo.rs + foo/: {}",
+            path.display()
+        );
     }
 }
 
 /// Layers in dependency order; a file of layer k may use only layers < k.
-const LAYERS: &[&str] = &["syntax", "diag", "cas", "ode", "numeric", "analysis", "plot", "lang", "grade", "session"];
+const LAYERS: &[&str] = &[
+    "syntax", "diag", "cas", "ode", "numeric", "analysis", "plot", "lang", "grade", "session",
+];
 
 fn layer_of(path: &Path) -> Option<usize> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
@@ -56,7 +73,9 @@ fn layer_of(path: &Path) -> Option<usize> {
 #[test]
 fn layers_only_reach_down() {
     for (path, text) in sources() {
-        let Some(mine) = layer_of(&path) else { continue };
+        let Some(mine) = layer_of(&path) else {
+            continue;
+        };
         for (k, other) in LAYERS.iter().enumerate() {
             if k <= mine {
                 continue;
@@ -79,6 +98,10 @@ fn pest_stays_inside_syntax() {
         if layer_of(&path) == Some(0) {
             continue;
         }
-        assert!(!text.contains("pest::"), "{} uses pest outside syntax", path.display());
+        assert!(
+            !text.contains("pest::"),
+            "{} uses pest outside syntax",
+            path.display()
+        );
     }
 }

@@ -28,7 +28,9 @@ pub fn dims_args(args: &[Value], func: &str) -> EvalResult<(usize, usize)> {
             return Err(invalid(format!("{func}: NaN is not a valid dimension")));
         }
         if x.fract() != 0.0 || x.is_infinite() {
-            return Err(invalid(format!("{func}: dimensions must be integers, not {x}")));
+            return Err(invalid(format!(
+                "{func}: dimensions must be integers, not {x}"
+            )));
         }
         Ok(if x < 0.0 { 0 } else { x as usize })
     };
@@ -51,7 +53,7 @@ pub fn dims_args(args: &[Value], func: &str) -> EvalResult<(usize, usize)> {
             (to_dim(r.to_f64(func)?)?, to_dim(c.to_f64(func)?)?)
         }
     };
-    let n = r.checked_mul(c).unwrap_or(usize::MAX);
+    let n = r.saturating_mul(c);
     if n > super::index::MAX_ELEMENTS {
         return Err(super::error::ErrorKind::TooLarge {
             elements: r as f64 * c as f64,

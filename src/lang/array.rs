@@ -74,7 +74,10 @@ impl Array {
         Array {
             rows,
             cols,
-            re: data.into_iter().map(|b| if b { 1.0 } else { 0.0 }).collect(),
+            re: data
+                .into_iter()
+                .map(|b| if b { 1.0 } else { 0.0 })
+                .collect(),
             im: None,
             class: NumClass::Logical,
         }
@@ -186,7 +189,11 @@ impl Array {
 
     /// Drop an all-zero imaginary part.
     pub fn narrow(&mut self) {
-        if self.im.as_ref().is_some_and(|im| im.iter().all(|&v| v == 0.0)) {
+        if self
+            .im
+            .as_ref()
+            .is_some_and(|im| im.iter().all(|&v| v == 0.0))
+        {
             self.im = None;
         }
     }

@@ -461,7 +461,9 @@ impl<'a> Compiler<'a> {
         Ok(match &s.node {
             Stmt::Expr { expr, print } => {
                 let name = match &expr.node {
-                    Expr::Ident(n) if self.scope.get(n).is_some() || self.scope.globals.contains(n) => {
+                    Expr::Ident(n)
+                        if self.scope.get(n).is_some() || self.scope.globals.contains(n) =>
+                    {
                         Some(Rc::from(n.as_str()))
                     }
                     _ => None,
@@ -573,7 +575,10 @@ impl<'a> Compiler<'a> {
             if all {
                 return Ok(Op::Clear { slots: None });
             }
-            let slots = words.iter().filter_map(|w| self.scope.get(&w.node)).collect();
+            let slots = words
+                .iter()
+                .filter_map(|w| self.scope.get(&w.node))
+                .collect();
             return Ok(Op::Clear { slots: Some(slots) });
         }
         Ok(Op::Command {
@@ -789,7 +794,9 @@ impl<'a> Compiler<'a> {
     fn call(&mut self, base: &SExpr, args: &[SExpr], span: Span) -> EvalResult<Node> {
         if let Expr::Ident(name) = &base.node {
             if self.scope.globals.contains(name) {
-                let b = self.var_node(name, base.span).ok_or_else(|| misplaced("global", span))?;
+                let b = self
+                    .var_node(name, base.span)
+                    .ok_or_else(|| misplaced("global", span))?;
                 let (args, uses_end) = self.subscripts(args)?;
                 return Ok(Node::Index {
                     base: Box::new(b),
@@ -875,7 +882,9 @@ fn mentions_end(e: &SExpr) -> bool {
         }
         Expr::DynField(a, b) | Expr::Binary(_, a, b) => mentions_end(a) || mentions_end(b),
         Expr::Range { start, step, stop } => {
-            mentions_end(start) || step.as_ref().is_some_and(|s| mentions_end(s)) || mentions_end(stop)
+            mentions_end(start)
+                || step.as_ref().is_some_and(|s| mentions_end(s))
+                || mentions_end(stop)
         }
         Expr::Matrix(rows) | Expr::Cell(rows) => rows.iter().flatten().any(mentions_end),
         _ => false,
@@ -887,10 +896,8 @@ fn mentions_end(e: &SExpr) -> bool {
 fn free_idents(e: &SExpr, bound: &mut Vec<String>, out: &mut BTreeSet<String>) {
     let mut go = |x: &SExpr, bound: &mut Vec<String>| free_idents(x, bound, out);
     match &e.node {
-        Expr::Ident(n) => {
-            if !bound.contains(n) {
-                out.insert(n.clone());
-            }
+        Expr::Ident(n) if !bound.contains(n) => {
+            out.insert(n.clone());
         }
         Expr::Matrix(rows) | Expr::Cell(rows) => {
             for x in rows.iter().flatten() {

@@ -20,7 +20,11 @@ pub fn concat(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
                 r.into_iter()
                     .map(|v| match v {
                         Value::Cell(_) => v,
-                        other => Value::Cell(Rc::new(CellArray { rows: 1, cols: 1, data: vec![other] })),
+                        other => Value::Cell(Rc::new(CellArray {
+                            rows: 1,
+                            cols: 1,
+                            data: vec![other],
+                        })),
                     })
                     .collect()
             })
@@ -74,7 +78,10 @@ fn result_class(parts: &[&Array]) -> NumClass {
 
 /// `[a, b, ...]`.
 pub fn horzcat(parts: &[Array]) -> EvalResult<Array> {
-    let kept: Vec<&Array> = parts.iter().filter(|a| !(a.rows() == 0 && a.cols() == 0)).collect();
+    let kept: Vec<&Array> = parts
+        .iter()
+        .filter(|a| !(a.rows() == 0 && a.cols() == 0))
+        .collect();
     let class = result_class(&parts.iter().collect::<Vec<_>>());
     let Some(first) = kept.first() else {
         return Ok(Array::empty().with_class(class));
@@ -105,7 +112,10 @@ pub fn horzcat(parts: &[Array]) -> EvalResult<Array> {
 
 /// `[a; b; ...]`.
 pub fn vertcat(parts: &[Array]) -> EvalResult<Array> {
-    let kept: Vec<&Array> = parts.iter().filter(|a| !(a.rows() == 0 && a.cols() == 0)).collect();
+    let kept: Vec<&Array> = parts
+        .iter()
+        .filter(|a| !(a.rows() == 0 && a.cols() == 0))
+        .collect();
     let class = result_class(&parts.iter().collect::<Vec<_>>());
     let Some(first) = kept.first() else {
         return Ok(Array::empty().with_class(class));
@@ -164,7 +174,11 @@ fn concat_cells(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
             data.extend(p.data.iter().cloned());
             cols += p.cols;
         }
-        row_cells.push(CellArray { rows: r, cols, data });
+        row_cells.push(CellArray {
+            rows: r,
+            cols,
+            data,
+        });
     }
     Ok(Value::Cell(Rc::new(stack_cells(row_cells)?)))
 }
@@ -184,7 +198,11 @@ fn stack_cells(rows: Vec<CellArray>) -> EvalResult<CellArray> {
             data.extend(r.data[c * r.rows..(c + 1) * r.rows].iter().cloned());
         }
     }
-    Ok(CellArray { rows: total, cols, data })
+    Ok(CellArray {
+        rows: total,
+        cols,
+        data,
+    })
 }
 
 /// `{a, b; c, d}`: each element becomes one cell (cells nest).
@@ -211,7 +229,11 @@ pub fn cell_literal(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
                     }
                 }
             }
-            CellArray { rows: if cols == 0 { 0 } else { height }, cols, data }
+            CellArray {
+                rows: if cols == 0 { 0 } else { height },
+                cols,
+                data,
+            }
         })
         .collect();
     Ok(Value::Cell(Rc::new(stack_cells(row_cells)?)))

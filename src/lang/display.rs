@@ -181,7 +181,11 @@ pub fn format_real_scalar(x: f64, fmt: Format) -> String {
 
 fn complex_parts(re: f64, im: f64, lay_re: Layout, lay_im: Layout, pad: bool) -> String {
     let r = number(re, lay_re);
-    let sign = if im < 0.0 || (im == 0.0 && im.is_sign_negative()) { '-' } else { '+' };
+    let sign = if im < 0.0 || (im == 0.0 && im.is_sign_negative()) {
+        '-'
+    } else {
+        '+'
+    };
     let i = number(im.abs(), lay_im);
     if pad {
         let w = width(lay_re);

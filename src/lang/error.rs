@@ -140,7 +140,10 @@ impl std::error::Error for EvalError {}
 
 impl From<ErrorKind> for EvalError {
     fn from(kind: ErrorKind) -> Self {
-        EvalError { kind: Box::new(kind), span: None }
+        EvalError {
+            kind: Box::new(kind),
+            span: None,
+        }
     }
 }
 

@@ -89,7 +89,7 @@ pub fn to_sub(v: &Value) -> EvalResult<Sub> {
 
 #[inline]
 fn position(x: f64) -> EvalResult<usize> {
-    if x >= 1.0 && x <= 9.007_199_254_740_992e15 && (x as u64) as f64 == x {
+    if (1.0..=9.007_199_254_740_992e15).contains(&x) && (x as u64) as f64 == x {
         Ok(x as usize - 1)
     } else {
         Err(ErrorKind::BadIndex.into())
@@ -141,7 +141,10 @@ fn select(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, Vec<
                 Sub::All => (n, 1),
                 Sub::List { shape, mask, .. } => {
                     let index_is_vector = shape.0 == 1 || shape.1 == 1;
-                    if (rows == 1 || cols == 1) && (index_is_vector || *mask) && !(rows == 1 && cols == 1) {
+                    if (rows == 1 || cols == 1)
+                        && (index_is_vector || *mask)
+                        && !(rows == 1 && cols == 1)
+                    {
                         if rows == 1 {
                             (1, len)
                         } else {
@@ -196,14 +199,17 @@ fn select(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, Vec<
 /// `v(subs)` for arrays, cells (giving a cell) and scalar structs.
 pub fn index(v: &Value, subs: &[Sub]) -> EvalResult<Value> {
     // Fast path: a real scalar index into a real array.
-    if let [Sub::List { at, shape: (1, 1), mask: false }] = subs {
+    if let [Sub::List {
+        at,
+        shape: (1, 1),
+        mask: false,
+    }] = subs
+    {
         let k = at[0];
         match v {
             Value::Num(_) | Value::Bool(_) | Value::Complex(_) if k == 0 => return Ok(v.clone()),
-            Value::Array(a) if k < a.len() => {
-                if a.class() == NumClass::Double && !a.is_complex() {
-                    return Ok(Value::Num(a.re()[k]));
-                }
+            Value::Array(a) if k < a.len() && a.class() == NumClass::Double && !a.is_complex() => {
+                return Ok(Value::Num(a.re()[k]));
             }
             _ => {}
         }
@@ -254,19 +260,23 @@ pub fn cell_index(v: &Value, subs: &[Sub]) -> EvalResult<Vec<Value>> {
 
 /// The shape after growing `shape` so that `subs` fit, and the linear
 /// positions written.
-fn plan_write(shape: (usize, usize), subs: &[Sub], rhs_count: usize) -> EvalResult<((usize, usize), Vec<usize>)> {
+fn plan_write(
+    shape: (usize, usize),
+    subs: &[Sub],
+    rhs_count: usize,
+) -> EvalResult<((usize, usize), Vec<usize>)> {
     let (rows, cols) = shape;
     let n = rows * cols;
     match subs {
-        [] => Err(type_error("An indexed assignment needs at least one subscript.")),
+        [] => Err(type_error(
+            "An indexed assignment needs at least one subscript.",
+        )),
         [s] => {
             let needed = s.max(n).map_or(0, |m| m + 1);
             let new_shape = if needed <= n {
                 shape
             } else if n == 0 {
-                if cols == 0 && rows > 1 {
-                    (needed, 1)
-                } else if rows == 0 && cols == 1 {
+                if (cols == 0 && rows > 1) || (rows == 0 && cols == 1) {
                     (needed, 1)
                 } else {
                     (1, needed)
@@ -326,7 +336,7 @@ fn plan_write(shape: (usize, usize), subs: &[Sub], rhs_count: usize) -> EvalResu
 }
 
 fn check_size(shape: (usize, usize)) -> EvalResult<()> {
-    let n = shape.0.checked_mul(shape.1).unwrap_or(usize::MAX);
+    let n = shape.0.saturating_mul(shape.1);
     if n > MAX_ELEMENTS {
         return Err(ErrorKind::TooLarge {
             elements: n as f64,
@@ -398,7 +408,9 @@ pub fn assign_array(target: &mut Array, subs: &[Sub], rhs: &Array) -> EvalResult
     if rhs.is_complex() || target.is_complex() {
         let im = target.im_mut();
         for (n, &k) in at.iter().enumerate() {
-            im[k] = rhs.im().map_or(0.0, |r| r[if rhs.len() == 1 { 0 } else { n }]);
+            im[k] = rhs
+                .im()
+                .map_or(0.0, |r| r[if rhs.len() == 1 { 0 } else { n }]);
         }
         target.narrow();
     }
@@ -412,7 +424,12 @@ pub fn assign_cell(target: &mut CellArray, subs: &[Sub], rhs: &[Value]) -> EvalR
         return Err(ErrorKind::AssignCount.into());
     }
     check_size(shape)?;
-    regrow(&mut target.data, (target.rows, target.cols), shape, Value::empty());
+    regrow(
+        &mut target.data,
+        (target.rows, target.cols),
+        shape,
+        Value::empty(),
+    );
     target.rows = shape.0;
     target.cols = shape.1;
     for (n, &k) in at.iter().enumerate() {
@@ -438,7 +455,11 @@ pub fn delete(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, 
         [s] => {
             if let Some(m) = s.max(n) {
                 if m >= n {
-                    return Err(ErrorKind::IndexOutOfBounds { index: m + 1, bound: n }.into());
+                    return Err(ErrorKind::IndexOutOfBounds {
+                        index: m + 1,
+                        bound: n,
+                    }
+                    .into());
                 }
             }
             let keep = keep_of(&s.positions(n), n);
@@ -448,25 +469,36 @@ pub fn delete(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, 
             } else if cols == 1 && rows != 1 {
                 (len, 1)
             } else {
-                (1.min(len.max(1)), len)
+                (1, len)
             };
             Ok((shape.0, shape.1, keep))
         }
         [r, c] => {
-            let all_rows = matches!(r, Sub::All) || r.count(rows) == rows && keep_of(&r.positions(rows), rows).is_empty();
-            let all_cols = matches!(c, Sub::All) || c.count(cols) == cols && keep_of(&c.positions(cols), cols).is_empty();
+            let all_rows = matches!(r, Sub::All)
+                || r.count(rows) == rows && keep_of(&r.positions(rows), rows).is_empty();
+            let all_cols = matches!(c, Sub::All)
+                || c.count(cols) == cols && keep_of(&c.positions(cols), cols).is_empty();
             if all_rows {
                 let kc = keep_of(&c.positions(cols), cols);
-                let at = kc.iter().flat_map(|&j| (0..rows).map(move |i| j * rows + i)).collect();
+                let at = kc
+                    .iter()
+                    .flat_map(|&j| (0..rows).map(move |i| j * rows + i))
+                    .collect();
                 Ok((rows, kc.len(), at))
             } else if all_cols {
                 let kr = keep_of(&r.positions(rows), rows);
-                let at = (0..cols).flat_map(|j| kr.iter().map(move |&i| j * rows + i)).collect();
+                let at = (0..cols)
+                    .flat_map(|j| kr.iter().map(move |&i| j * rows + i))
+                    .collect();
                 Ok((kr.len(), cols, at))
             } else {
-                Err(type_error("A null assignment can have only one non-colon index."))
+                Err(type_error(
+                    "A null assignment can have only one non-colon index.",
+                ))
             }
         }
-        _ => Err(type_error("A null assignment can have only one non-colon index.")),
+        _ => Err(type_error(
+            "A null assignment can have only one non-colon index.",
+        )),
     }
 }

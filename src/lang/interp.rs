@@ -98,7 +98,6 @@ pub struct Interp {
     globals: HashMap<String, Value>,
     end_stack: Vec<Value>,
     calls: Vec<CallInfo>,
-    args: Vec<Value>,
 }
 
 impl Interp {
@@ -119,7 +118,6 @@ impl Interp {
             globals: HashMap::new(),
             end_stack: Vec::new(),
             calls: Vec::new(),
-            args: Vec::new(),
         }
     }
 
@@ -304,7 +302,8 @@ impl Interp {
                     self.delete(frame, target).map_err(|e| e.at(*span))?;
                 } else {
                     let v = self.eval(frame, value)?;
-                    self.assign(frame, target, v).map_err(|e| e.at(target.span))?;
+                    self.assign(frame, target, v)
+                        .map_err(|e| e.at(target.span))?;
                 }
                 if *print {
                     self.show_target(frame, target);
@@ -474,12 +473,21 @@ impl Interp {
             start, step, stop, ..
         } = values
         {
-            let a = self.eval(frame, start)?.to_f64("range start").map_err(|e| e.at(span))?;
+            let a = self
+                .eval(frame, start)?
+                .to_f64("range start")
+                .map_err(|e| e.at(span))?;
             let s = match step {
-                Some(s) => self.eval(frame, s)?.to_f64("range step").map_err(|e| e.at(span))?,
+                Some(s) => self
+                    .eval(frame, s)?
+                    .to_f64("range step")
+                    .map_err(|e| e.at(span))?,
                 None => 1.0,
             };
-            let b = self.eval(frame, stop)?.to_f64("range end").map_err(|e| e.at(span))?;
+            let b = self
+                .eval(frame, stop)?
+                .to_f64("range end")
+                .map_err(|e| e.at(span))?;
             let n = range_count(a, s, b);
             for k in 0..n {
                 check_interrupt()?;
@@ -504,7 +512,14 @@ impl Interp {
                 })),
                 Value::Struct(_) | Value::Func(_) => v.clone(),
                 _ => {
-                    let subs = [Sub::All, Sub::List { at: vec![c], shape: (1, 1), mask: false }];
+                    let subs = [
+                        Sub::All,
+                        Sub::List {
+                            at: vec![c],
+                            shape: (1, 1),
+                            mask: false,
+                        },
+                    ];
                     index::index(&v, &subs)?
                 }
             };
@@ -583,7 +598,9 @@ impl Interp {
                         let k = self.eval(frame, arg)?;
                         if let (Value::Num(x), Some(Value::Array(a))) = (&k, &frame[*slot]) {
                             let i = *x as usize;
-                            if *x >= 1.0 && i as f64 == *x && i <= a.len()
+                            if *x >= 1.0
+                                && i as f64 == *x
+                                && i <= a.len()
                                 && a.class() == NumClass::Double
                                 && !a.is_complex()
                             {
@@ -613,7 +630,12 @@ impl Interp {
         }
     }
 
-    fn short_circuit_operand(&mut self, frame: &mut Frame, node: &Node, op: &str) -> EvalResult<bool> {
+    fn short_circuit_operand(
+        &mut self,
+        frame: &mut Frame,
+        node: &Node,
+        op: &str,
+    ) -> EvalResult<bool> {
         let v = self.eval(frame, node)?;
         if v.numel() != 1 {
             let e = type_error(format!(
@@ -627,10 +649,19 @@ impl Interp {
         v.is_true()
     }
 
-    fn call_value_result(&mut self, callee: &Callee, args: Vec<Value>, name: &str, span: Span) -> EvalResult<Value> {
+    fn call_value_result(
+        &mut self,
+        callee: &Callee,
+        args: Vec<Value>,
+        name: &str,
+        span: Span,
+    ) -> EvalResult<Value> {
         let out = self.call(callee, args, 1).map_err(|e| e.at(span))?;
         out.first().ok_or_else(|| {
-            EvalError::from(ErrorKind::NoValue { name: name.to_string() }).at(span)
+            EvalError::from(ErrorKind::NoValue {
+                name: name.to_string(),
+            })
+            .at(span)
         })
     }
 
@@ -650,7 +681,13 @@ impl Interp {
         Ok(out)
     }
 
-    fn eval_subscripts(&mut self, frame: &mut Frame, base: &Value, args: &[Node], uses_end: bool) -> EvalResult<Vec<Value>> {
+    fn eval_subscripts(
+        &mut self,
+        frame: &mut Frame,
+        base: &Value,
+        args: &[Node],
+        uses_end: bool,
+    ) -> EvalResult<Vec<Value>> {
         if uses_end {
             self.end_stack.push(base.clone());
             let r = self.eval_args(frame, args);
@@ -669,12 +706,21 @@ impl Interp {
                 .first()
                 .ok_or_else(|| EvalError::from(ErrorKind::NoValue { name: f.text() }).at(span));
         }
-        let subs = args.iter().map(index::to_sub).collect::<EvalResult<Vec<_>>>().map_err(|e| e.at(span))?;
+        let subs = args
+            .iter()
+            .map(index::to_sub)
+            .collect::<EvalResult<Vec<_>>>()
+            .map_err(|e| e.at(span))?;
         index::index(&base, &subs).map_err(|e| e.at(span))
     }
 
     /// Evaluate a node that may produce several values (a call, `c{:}`).
-    pub fn eval_multi(&mut self, frame: &mut Frame, node: &Node, nargout: usize) -> EvalResult<Outputs> {
+    pub fn eval_multi(
+        &mut self,
+        frame: &mut Frame,
+        node: &Node,
+        nargout: usize,
+    ) -> EvalResult<Outputs> {
         match node {
             Node::Call { callee, args, span } => {
                 let argv = self.eval_args(frame, args)?;
@@ -685,14 +731,15 @@ impl Interp {
                 fallback,
                 span,
                 ..
-            } if frame[*slot].is_none() => self.call(fallback, Vec::new(), nargout).map_err(|e| e.at(*span)),
+            } if frame[*slot].is_none() => self
+                .call(fallback, Vec::new(), nargout)
+                .map_err(|e| e.at(*span)),
             Node::VarIndex {
                 slot,
-                name,
                 fallback,
                 args,
-                uses_end,
                 span,
+                ..
             } => match frame[*slot].clone() {
                 None => {
                     let argv = self.eval_args(frame, args)?;
@@ -700,12 +747,10 @@ impl Interp {
                 }
                 Some(Value::Func(f)) => {
                     let argv = self.eval_args(frame, args)?;
-                    self.call_function(&f, argv, nargout).map_err(|e| e.at(*span))
+                    self.call_function(&f, argv, nargout)
+                        .map_err(|e| e.at(*span))
                 }
-                Some(_) => {
-                    let _ = name;
-                    self.eval(frame, node).map(Outputs::One)
-                }
+                Some(_) => self.eval(frame, node).map(Outputs::One),
             },
             Node::Index {
                 base,
@@ -716,7 +761,9 @@ impl Interp {
                 let b = self.eval(frame, base)?;
                 let argv = self.eval_subscripts(frame, &b, args, *uses_end)?;
                 if let Value::Func(f) = &b {
-                    return self.call_function(f, argv, nargout).map_err(|e| e.at(*span));
+                    return self
+                        .call_function(f, argv, nargout)
+                        .map_err(|e| e.at(*span));
                 }
                 self.index_value(b, argv, *span).map(Outputs::One)
             }
@@ -728,7 +775,11 @@ impl Interp {
             } => {
                 let b = self.eval(frame, base)?;
                 let argv = self.eval_subscripts(frame, &b, args, *uses_end)?;
-                let subs = argv.iter().map(index::to_sub).collect::<EvalResult<Vec<_>>>().map_err(|e| e.at(*span))?;
+                let subs = argv
+                    .iter()
+                    .map(index::to_sub)
+                    .collect::<EvalResult<Vec<_>>>()
+                    .map_err(|e| e.at(*span))?;
                 let vals = index::cell_index(&b, &subs).map_err(|e| e.at(*span))?;
                 Ok(match vals.len() {
                     0 => Outputs::None,
@@ -742,9 +793,11 @@ impl Interp {
 
     fn eval_single(&mut self, frame: &mut Frame, node: &Node) -> EvalResult<Value> {
         match node {
-            Node::Const(_) | Node::Var { .. } | Node::Binary { .. } | Node::VarIndex { .. } | Node::Unary { .. } => {
-                self.eval(frame, node)
-            }
+            Node::Const(_)
+            | Node::Var { .. }
+            | Node::Binary { .. }
+            | Node::VarIndex { .. }
+            | Node::Unary { .. } => self.eval(frame, node),
             Node::Global { name, span } => self
                 .globals
                 .get(name.as_ref())
@@ -756,7 +809,10 @@ impl Interp {
             }
             Node::DynField { base, name, span } => {
                 let b = self.eval(frame, base)?;
-                let n = self.eval(frame, name)?.to_str("field name").map_err(|e| e.at(*span))?;
+                let n = self
+                    .eval(frame, name)?
+                    .to_str("field name")
+                    .map_err(|e| e.at(*span))?;
                 get_field(&b, &n).map_err(|e| e.at(*span))
             }
             Node::Range {
@@ -779,7 +835,9 @@ impl Interp {
                     let mut r = Vec::with_capacity(row.len());
                     for e in row {
                         match e {
-                            Node::CellIndex { .. } => r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec()),
+                            Node::CellIndex { .. } => {
+                                r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec())
+                            }
                             _ => r.push(self.eval(frame, e)?),
                         }
                     }
@@ -798,7 +856,11 @@ impl Interp {
                 }
                 super::concat::cell_literal(vals).map_err(|e| e.at(*span))
             }
-            Node::Transpose { conjugate, arg, span } => {
+            Node::Transpose {
+                conjugate,
+                arg,
+                span,
+            } => {
                 let v = self.eval(frame, arg)?;
                 ops::transpose(&v, *conjugate).map_err(|e| e.at(*span))
             }
@@ -831,11 +893,7 @@ impl Interp {
                 } else if *position == 0 {
                     r
                 } else if *position == 1 {
-                    if *count == 2 {
-                        c
-                    } else {
-                        c
-                    }
+                    c
                 } else {
                     1
                 };
@@ -854,7 +912,12 @@ impl Interp {
     // ------------------------------------------------------------ calls
 
     /// Call what a name resolved to.
-    pub fn call(&mut self, callee: &Callee, args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
+    pub fn call(
+        &mut self,
+        callee: &Callee,
+        args: Vec<Value>,
+        nargout: usize,
+    ) -> EvalResult<Outputs> {
         match callee {
             Callee::Builtin(id) => {
                 let b = builtins::get(*id);
@@ -885,7 +948,12 @@ impl Interp {
     }
 
     /// Call a function handle.
-    pub fn call_function(&mut self, f: &FuncValue, args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
+    pub fn call_function(
+        &mut self,
+        f: &FuncValue,
+        args: Vec<Value>,
+        nargout: usize,
+    ) -> EvalResult<Outputs> {
         match f {
             FuncValue::Named { callee, .. } => self.call(callee, args, nargout),
             FuncValue::Anon { code, captured } => {
@@ -906,7 +974,10 @@ impl Interp {
                 frame.resize(code.n_params, None);
                 frame.extend(captured.iter().cloned());
                 frame.resize(code.n_slots, None);
-                self.calls.push(CallInfo { nargin: n_args, nargout });
+                self.calls.push(CallInfo {
+                    nargin: n_args,
+                    nargout,
+                });
                 let r = self.eval_multi(&mut frame, &code.body, nargout.max(1));
                 self.calls.pop();
                 r
@@ -915,7 +986,12 @@ impl Interp {
     }
 
     /// Call any callable value (a handle, or a function name as a string).
-    pub fn call_value(&mut self, f: &Value, args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
+    pub fn call_value(
+        &mut self,
+        f: &Value,
+        args: Vec<Value>,
+        nargout: usize,
+    ) -> EvalResult<Outputs> {
         match f {
             Value::Func(h) => self.call_function(h, args, nargout),
             v if v.is_string() => {
@@ -930,7 +1006,12 @@ impl Interp {
         }
     }
 
-    fn call_user(&mut self, f: &UserFunction, args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
+    fn call_user(
+        &mut self,
+        f: &UserFunction,
+        args: Vec<Value>,
+        nargout: usize,
+    ) -> EvalResult<Outputs> {
         check_interrupt()?;
         if self.calls.len() >= MAX_RECURSION {
             return Err(ErrorKind::RecursionLimit {
@@ -962,7 +1043,10 @@ impl Interp {
                 data: rest,
             })));
         }
-        self.calls.push(CallInfo { nargin: n_args, nargout });
+        self.calls.push(CallInfo {
+            nargin: n_args,
+            nargout,
+        });
         let r = self.exec_block(&mut frame, &f.body);
         self.calls.pop();
         r?;
@@ -1026,20 +1110,29 @@ impl Interp {
             return Ok(());
         }
         // Fast path: `x(k) = scalar` on a uniquely held real array.
-        if let (Store::Slot(s), [(PathStep::Paren(args), _)], Value::Num(x)) = (&t.store, t.path.as_slice(), &v) {
+        if let (Store::Slot(s), [(PathStep::Paren(args), _)], Value::Num(x)) =
+            (&t.store, t.path.as_slice(), &v)
+        {
             if let [arg] = args.as_slice() {
                 if !t.uses_end {
                     let k = self.eval(frame, arg)?;
                     if let Value::Num(kf) = k {
                         if let Some(Value::Array(a)) = &mut frame[*s] {
                             if let Some(arr) = Rc::get_mut(a) {
-                                if kf >= 1.0 && kf < 9.0e15 && (kf as usize) as f64 == kf && arr.class() == NumClass::Double && !arr.is_complex() {
+                                if (1.0..9.0e15).contains(&kf)
+                                    && (kf as usize) as f64 == kf
+                                    && arr.class() == NumClass::Double
+                                    && !arr.is_complex()
+                                {
                                     let i = kf as usize - 1;
                                     if i < arr.len() {
                                         arr.re_mut()[i] = *x;
                                         return Ok(());
                                     }
-                                    if i == arr.len() && arr.rows() == 1 && arr.len() < index::MAX_ELEMENTS {
+                                    if i == arr.len()
+                                        && arr.rows() == 1
+                                        && arr.len() < index::MAX_ELEMENTS
+                                    {
                                         arr.re_mut().push(*x);
                                         let n = arr.len();
                                         arr.set_shape(1, n);
@@ -1098,13 +1191,23 @@ impl Interp {
         }
     }
 
-    fn put_store(&mut self, frame: &mut Frame, store: &Store, v: EvalResult<Value>) -> EvalResult<()> {
+    fn put_store(
+        &mut self,
+        frame: &mut Frame,
+        store: &Store,
+        v: EvalResult<Value>,
+    ) -> EvalResult<()> {
         let v = v?;
         self.restore_store(frame, store, v);
         Ok(())
     }
 
-    fn eval_path(&mut self, frame: &mut Frame, t: &Target, current: Option<&Value>) -> EvalResult<Vec<(Step, Span)>> {
+    fn eval_path(
+        &mut self,
+        frame: &mut Frame,
+        t: &Target,
+        current: Option<&Value>,
+    ) -> EvalResult<Vec<(Step, Span)>> {
         let mut steps = Vec::with_capacity(t.path.len());
         // The value at each depth, for `end`.
         let mut at: Option<Value> = current.cloned();
@@ -1114,9 +1217,12 @@ impl Interp {
                     let base = at.clone().unwrap_or_else(Value::empty);
                     let vals = self.eval_subscripts(frame, &base, args, t.uses_end)?;
                     let next = at.as_ref().and_then(|b| {
-                        let subs: Vec<Sub> = vals.iter().filter_map(|v| index::to_sub(v).ok()).collect();
+                        let subs: Vec<Sub> =
+                            vals.iter().filter_map(|v| index::to_sub(v).ok()).collect();
                         if matches!(step, PathStep::Brace(_)) {
-                            index::cell_index(b, &subs).ok().and_then(|v| v.into_iter().next())
+                            index::cell_index(b, &subs)
+                                .ok()
+                                .and_then(|v| v.into_iter().next())
                         } else {
                             index::index(b, &subs).ok()
                         }
@@ -1133,7 +1239,10 @@ impl Interp {
                     Step::Field(name.to_string())
                 }
                 PathStep::DynField(node) => {
-                    let n = self.eval(frame, node)?.to_str("field name").map_err(|e| e.at(*span))?;
+                    let n = self
+                        .eval(frame, node)?
+                        .to_str("field name")
+                        .map_err(|e| e.at(*span))?;
                     at = at.as_ref().and_then(|b| get_field(b, &n).ok());
                     Step::Field(n)
                 }
@@ -1211,9 +1320,10 @@ fn check_interrupt() -> EvalResult<()> {
 
 fn get_field(v: &Value, name: &str) -> EvalResult<Value> {
     match v {
-        Value::Struct(s) => s.get(name).cloned().ok_or_else(|| {
-            type_error(format!("Reference to non-existent field '{name}'."))
-        }),
+        Value::Struct(s) => s
+            .get(name)
+            .cloned()
+            .ok_or_else(|| type_error(format!("Reference to non-existent field '{name}'."))),
         other => Err(type_error(format!(
             "Dot indexing is not supported for variables of this type ({}).",
             other.class_name()
@@ -1246,7 +1356,11 @@ fn assign_path(current: Option<Value>, steps: &[(Step, Span)], v: Value) -> Eval
             Ok(Value::Struct(s))
         }
         Step::Subs(args) => {
-            let subs = args.iter().map(index::to_sub).collect::<EvalResult<Vec<_>>>().map_err(|e| e.at(*span))?;
+            let subs = args
+                .iter()
+                .map(index::to_sub)
+                .collect::<EvalResult<Vec<_>>>()
+                .map_err(|e| e.at(*span))?;
             if rest.is_empty() {
                 return assign_subs(current, &subs, v).map_err(|e| e.at(*span));
             }
@@ -1262,7 +1376,9 @@ fn assign_path(current: Option<Value>, steps: &[(Step, Span)], v: Value) -> Eval
             let new_elem = assign_path(elem, rest, v)?;
             match (&current, &new_elem) {
                 (None, Value::Struct(_)) | (Some(Value::Struct(_)), Value::Struct(_))
-                    if subs.iter().all(|s| matches!(s, Sub::List { at, .. } if at == &[0])) =>
+                    if subs
+                        .iter()
+                        .all(|s| matches!(s, Sub::List { at, .. } if at == &[0])) =>
                 {
                     Ok(new_elem)
                 }
@@ -1270,7 +1386,11 @@ fn assign_path(current: Option<Value>, steps: &[(Step, Span)], v: Value) -> Eval
             }
         }
         Step::Brace(args) => {
-            let subs = args.iter().map(index::to_sub).collect::<EvalResult<Vec<_>>>().map_err(|e| e.at(*span))?;
+            let subs = args
+                .iter()
+                .map(index::to_sub)
+                .collect::<EvalResult<Vec<_>>>()
+                .map_err(|e| e.at(*span))?;
             let mut cell = match current {
                 Some(Value::Cell(c)) => c,
                 None => Rc::new(CellArray::default()),
@@ -1312,13 +1432,21 @@ fn assign_subs(current: Option<Value>, subs: &[Sub], v: Value) -> EvalResult<Val
             other.class_name()
         ))),
         (cur, Value::Struct(s)) if cur.is_none() || matches!(&cur, Some(Value::Struct(_))) => {
-            if subs.iter().all(|x| matches!(x, Sub::List { at, .. } if at == &[0])) {
+            if subs
+                .iter()
+                .all(|x| matches!(x, Sub::List { at, .. } if at == &[0]))
+            {
                 Ok(Value::Struct(s))
             } else {
                 Err(type_error("Struct arrays are not supported."))
             }
         }
-        (cur, Value::Func(f)) if cur.is_none() && subs.iter().all(|x| matches!(x, Sub::List { at, .. } if at == &[0])) => {
+        (cur, Value::Func(f))
+            if cur.is_none()
+                && subs
+                    .iter()
+                    .all(|x| matches!(x, Sub::List { at, .. } if at == &[0])) =>
+        {
             Ok(Value::Func(f))
         }
         (cur, rhs) => {
@@ -1344,10 +1472,15 @@ fn delete_path(current: Option<Value>, steps: &[(Step, Span)]) -> EvalResult<Val
     let Some(((step, span), rest)) = steps.split_first() else {
         return Ok(Value::empty());
     };
-    let cur = current.ok_or_else(|| type_error("Cannot delete elements of an undefined variable.").at(*span))?;
+    let cur = current
+        .ok_or_else(|| type_error("Cannot delete elements of an undefined variable.").at(*span))?;
     match step {
         Step::Subs(args) if rest.is_empty() => {
-            let subs = args.iter().map(index::to_sub).collect::<EvalResult<Vec<_>>>().map_err(|e| e.at(*span))?;
+            let subs = args
+                .iter()
+                .map(index::to_sub)
+                .collect::<EvalResult<Vec<_>>>()
+                .map_err(|e| e.at(*span))?;
             let (r, c, keep) = index::delete(cur.size(), &subs).map_err(|e| e.at(*span))?;
             match &cur {
                 Value::Cell(cell) => Ok(Value::Cell(Rc::new(CellArray {
@@ -1376,9 +1509,12 @@ fn delete_path(current: Option<Value>, steps: &[(Step, Span)]) -> EvalResult<Val
             let inner = match step {
                 Step::Field(name) => get_field(&cur, name).ok(),
                 Step::Subs(args) | Step::Brace(args) => {
-                    let subs: Vec<Sub> = args.iter().filter_map(|v| index::to_sub(v).ok()).collect();
+                    let subs: Vec<Sub> =
+                        args.iter().filter_map(|v| index::to_sub(v).ok()).collect();
                     if matches!(step, Step::Brace(_)) {
-                        index::cell_index(&cur, &subs).ok().and_then(|v| v.into_iter().next())
+                        index::cell_index(&cur, &subs)
+                            .ok()
+                            .and_then(|v| v.into_iter().next())
                     } else {
                         index::index(&cur, &subs).ok()
                     }
@@ -1393,7 +1529,8 @@ fn delete_path(current: Option<Value>, steps: &[(Step, Span)]) -> EvalResult<Val
 impl Struct {
     /// Take a field's value out for updating (it is set again after).
     fn remove_for_update(&mut self, name: &str) -> Option<Value> {
-        self.get_mut(name).map(|v| std::mem::replace(v, Value::Num(0.0)))
+        self.get_mut(name)
+            .map(|v| std::mem::replace(v, Value::Num(0.0)))
     }
 }
 
@@ -1407,7 +1544,9 @@ fn switch_matches(s: &Value, c: &Value) -> EvalResult<bool> {
             }
             Ok(false)
         }
-        _ if c.is_string() || s.is_string() => Ok(s.is_string() && c.is_string() && s.to_str("")? == c.to_str("")?),
+        _ if c.is_string() || s.is_string() => {
+            Ok(s.is_string() && c.is_string() && s.to_str("")? == c.to_str("")?)
+        }
         _ => {
             if s.numel() == 0 || c.numel() == 0 {
                 return Ok(false);
@@ -1448,7 +1587,11 @@ pub fn range_count(a: f64, s: f64, b: f64) -> usize {
 /// so that the last element is `b` exactly when it lands on it.
 pub fn range_element(a: f64, s: f64, b: f64, n: usize, k: usize) -> f64 {
     let last = a + (n - 1) as f64 * s;
-    let last = if (last - b).abs() <= 3.0 * f64::EPSILON * a.abs().max(b.abs()) { b } else { last };
+    let last = if (last - b).abs() <= 3.0 * f64::EPSILON * a.abs().max(b.abs()) {
+        b
+    } else {
+        last
+    };
     if k <= n / 2 {
         a + k as f64 * s
     } else {
@@ -1465,7 +1608,8 @@ fn make_range(a: &Value, s: Option<&Value>, b: &Value) -> EvalResult<Value> {
                 if arr.is_empty() {
                     return Ok(f64::NAN);
                 }
-                Ok(arr.re()[0]).and_then(|x| if arr.len() >= 1 { Ok(x) } else { Err(type_error(what.to_string())) })
+                let _ = what;
+                Ok(arr.re()[0])
             }
         }
     };
@@ -1485,6 +1629,10 @@ fn make_range(a: &Value, s: Option<&Value>, b: &Value) -> EvalResult<Value> {
     }
     let data: Vec<f64> = (0..n).map(|k| range_element(x, step, y, n, k)).collect();
     let is_char = a.is_string() && b.is_string();
-    let arr = Array::new(if n == 0 { 1 } else { 1 }, n, data);
-    Ok(Value::from_array(if is_char { arr.with_class(NumClass::Char) } else { arr }))
+    let arr = Array::new(1, n, data);
+    Ok(Value::from_array(if is_char {
+        arr.with_class(NumClass::Char)
+    } else {
+        arr
+    }))
 }

@@ -25,14 +25,18 @@ pub fn unary(op: UnOp, v: &Value) -> EvalResult<Value> {
         (UnOp::Not, Value::Num(x)) => Ok(Value::Bool(*x == 0.0)),
         (UnOp::Not, Value::Bool(b)) => Ok(Value::Bool(!b)),
         _ => {
-            let a = v.to_array().map_err(|_| operand_error(op_name_unary(op), v))?;
+            let a = v
+                .to_array()
+                .map_err(|_| operand_error(op_name_unary(op), v))?;
             let out = match op {
                 UnOp::Neg => map_complex(&a, |c| -c),
                 UnOp::Plus => (*a).clone().with_class(NumClass::Double),
                 UnOp::Not => Array::logical(
                     a.rows(),
                     a.cols(),
-                    (0..a.len()).map(|k| a.get_c(k) == Complex64::new(0.0, 0.0)).collect(),
+                    (0..a.len())
+                        .map(|k| a.get_c(k) == Complex64::new(0.0, 0.0))
+                        .collect(),
                 ),
             };
             Ok(Value::from_array(out))
@@ -161,7 +165,16 @@ pub fn elementwise(op: BinOp, a: &Array, b: &Array) -> EvalResult<Array> {
     let complex = a.is_complex() || b.is_complex();
     let logical = matches!(
         op,
-        BinOp::Eq | BinOp::Ne | BinOp::Lt | BinOp::Le | BinOp::Gt | BinOp::Ge | BinOp::And | BinOp::Or | BinOp::AndAnd | BinOp::OrOr
+        BinOp::Eq
+            | BinOp::Ne
+            | BinOp::Lt
+            | BinOp::Le
+            | BinOp::Gt
+            | BinOp::Ge
+            | BinOp::And
+            | BinOp::Or
+            | BinOp::AndAnd
+            | BinOp::OrOr
     );
     if logical {
         let mut out = Vec::with_capacity(n);

@@ -283,9 +283,8 @@ impl Value {
                     return Err(type_error("NaN's cannot be converted to logicals."));
                 }
                 Ok(!a.is_empty()
-                    && (0..a.len()).all(|k| {
-                        a.re()[k] != 0.0 || a.im().is_some_and(|im| im[k] != 0.0)
-                    }))
+                    && (0..a.len())
+                        .all(|k| a.re()[k] != 0.0 || a.im().is_some_and(|im| im[k] != 0.0)))
             }
             other => Err(type_error(format!(
                 "Conversion to logical from {} is not possible.",

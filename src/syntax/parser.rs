@@ -68,9 +68,7 @@ fn statement(pair: P) -> Result<SStmt, SyntaxError> {
     let span = span_of(&pair);
     let mut inner = pair.into_inner();
     let stmt = inner.next().ok_or_else(|| bug(span))?;
-    let print = inner
-        .next()
-        .is_none_or(|t| !t.as_str().starts_with(';'));
+    let print = inner.next().is_none_or(|t| !t.as_str().starts_with(';'));
     let stmt_span = span_of(&stmt);
     let node = match stmt.as_rule() {
         Rule::expr_stmt => {
@@ -585,7 +583,9 @@ fn convert_error(src: &str, e: pest::error::Error<Rule>) -> SyntaxError {
 fn describe(rule: Rule) -> Option<&'static str> {
     Some(match rule {
         Rule::expr | Rule::mexpr | Rule::expr_stmt => "an expression",
-        Rule::prefix_op | Rule::number | Rule::ident | Rule::paren | Rule::matrix => "an expression",
+        Rule::prefix_op | Rule::number | Rule::ident | Rule::paren | Rule::matrix => {
+            "an expression"
+        }
         Rule::infix_op => "an operator",
         Rule::terminator => "`;`, `,` or a new line",
         Rule::kw_end => "`end`",

@@ -93,7 +93,11 @@ pub fn check(src: &str) -> Result<(), SyntaxError> {
                 }
                 None => {
                     return Err(SyntaxError::new(
-                        format!("unexpected `{}`: there is no `{}` to close", c as char, opener(c) as char),
+                        format!(
+                            "unexpected `{}`: there is no `{}` to close",
+                            c as char,
+                            opener(c) as char
+                        ),
                         Span::new(i, i + 1),
                     ));
                 }
@@ -156,7 +160,12 @@ fn opener(close: u8) -> u8 {
 }
 
 /// Skip a quoted string starting at `start`; doubled quotes are escapes.
-fn skip_string(src: &str, start: usize, quote: u8, lines: &LineIndex) -> Result<usize, SyntaxError> {
+fn skip_string(
+    src: &str,
+    start: usize,
+    quote: u8,
+    lines: &LineIndex,
+) -> Result<usize, SyntaxError> {
     let bytes = src.as_bytes();
     let mut i = start + 1;
     while i < bytes.len() {

@@ -16,32 +16,152 @@ use super::super::value::{CellArray, Struct, Value};
 use super::{pure, Builtin, Outputs, VARIADIC};
 
 pub const BUILTINS: &[Builtin] = &[
-    pure("zeros", 0, VARIADIC, "zeros(n), zeros(r, c): an array of zeros", zeros),
-    pure("ones", 0, VARIADIC, "ones(n), ones(r, c): an array of ones", ones),
-    pure("eye", 0, VARIADIC, "eye(n), eye(r, c): the identity matrix", eye),
-    pure("linspace", 2, 3, "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)", linspace),
-    pure("rand", 0, VARIADIC, "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng", rand),
-    pure("randn", 0, VARIADIC, "randn(n), randn(r, c): standard normal random numbers; seed with rng", randn),
-    pure("rng", 0, 2, "rng(seed): seed the random number generator", rng),
-    pure("repmat", 2, 3, "repmat(A, m, n): tile A m-by-n times", repmat),
-    pure("reshape", 2, VARIADIC, "reshape(A, r, c): the same elements in another shape (column-major)", reshape),
-    pure("pi", 0, 0, "pi: 3.14159...", |_, _, _| Ok(Value::Num(std::f64::consts::PI).into())),
-    pure("Inf", 0, VARIADIC, "Inf: positive infinity", |_, a, _| filled(a, f64::INFINITY, "Inf")),
-    pure("inf", 0, VARIADIC, "inf: positive infinity", |_, a, _| filled(a, f64::INFINITY, "inf")),
-    pure("NaN", 0, VARIADIC, "NaN: not a number", |_, a, _| filled(a, f64::NAN, "NaN")),
-    pure("nan", 0, VARIADIC, "nan: not a number", |_, a, _| filled(a, f64::NAN, "nan")),
-    pure("eps", 0, 1, "eps: 2^-52, the spacing of doubles at 1; eps(x): the spacing at x", eps),
-    pure("realmax", 0, 0, "realmax: the largest finite double", |_, _, _| Ok(Value::Num(f64::MAX).into())),
-    pure("realmin", 0, 0, "realmin: the smallest positive normal double", |_, _, _| Ok(Value::Num(f64::MIN_POSITIVE).into())),
-    pure("intmax", 0, 1, "intmax: the largest int32 value (2147483647)", |_, _, _| Ok(Value::Num(2147483647.0).into())),
-    pure("intmin", 0, 1, "intmin: the smallest int32 value", |_, _, _| Ok(Value::Num(-2147483648.0).into())),
-    pure("true", 0, VARIADIC, "true: logical 1", |_, a, _| logical_filled(a, true)),
-    pure("false", 0, VARIADIC, "false: logical 0", |_, a, _| logical_filled(a, false)),
-    pure("i", 0, 0, "i: the imaginary unit", |_, _, _| Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())),
-    pure("j", 0, 0, "j: the imaginary unit", |_, _, _| Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())),
-    pure("cell", 0, VARIADIC, "cell(n), cell(r, c): a cell array of empty matrices", cell),
-    pure("struct", 0, VARIADIC, "struct('a', 1, 'b', 2): a struct with those fields", make_struct),
-    pure("colon", 2, 3, "colon(a, b), colon(a, s, b): the range a:s:b", colon),
+    pure(
+        "zeros",
+        0,
+        VARIADIC,
+        "zeros(n), zeros(r, c): an array of zeros",
+        zeros,
+    ),
+    pure(
+        "ones",
+        0,
+        VARIADIC,
+        "ones(n), ones(r, c): an array of ones",
+        ones,
+    ),
+    pure(
+        "eye",
+        0,
+        VARIADIC,
+        "eye(n), eye(r, c): the identity matrix",
+        eye,
+    ),
+    pure(
+        "linspace",
+        2,
+        3,
+        "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)",
+        linspace,
+    ),
+    pure(
+        "rand",
+        0,
+        VARIADIC,
+        "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng",
+        rand,
+    ),
+    pure(
+        "randn",
+        0,
+        VARIADIC,
+        "randn(n), randn(r, c): standard normal random numbers; seed with rng",
+        randn,
+    ),
+    pure(
+        "rng",
+        0,
+        2,
+        "rng(seed): seed the random number generator",
+        rng,
+    ),
+    pure(
+        "repmat",
+        2,
+        3,
+        "repmat(A, m, n): tile A m-by-n times",
+        repmat,
+    ),
+    pure(
+        "reshape",
+        2,
+        VARIADIC,
+        "reshape(A, r, c): the same elements in another shape (column-major)",
+        reshape,
+    ),
+    pure("pi", 0, 0, "pi: 3.14159...", |_, _, _| {
+        Ok(Value::Num(std::f64::consts::PI).into())
+    }),
+    pure("Inf", 0, VARIADIC, "Inf: positive infinity", |_, a, _| {
+        filled(a, f64::INFINITY, "Inf")
+    }),
+    pure("inf", 0, VARIADIC, "inf: positive infinity", |_, a, _| {
+        filled(a, f64::INFINITY, "inf")
+    }),
+    pure("NaN", 0, VARIADIC, "NaN: not a number", |_, a, _| {
+        filled(a, f64::NAN, "NaN")
+    }),
+    pure("nan", 0, VARIADIC, "nan: not a number", |_, a, _| {
+        filled(a, f64::NAN, "nan")
+    }),
+    pure(
+        "eps",
+        0,
+        1,
+        "eps: 2^-52, the spacing of doubles at 1; eps(x): the spacing at x",
+        eps,
+    ),
+    pure(
+        "realmax",
+        0,
+        0,
+        "realmax: the largest finite double",
+        |_, _, _| Ok(Value::Num(f64::MAX).into()),
+    ),
+    pure(
+        "realmin",
+        0,
+        0,
+        "realmin: the smallest positive normal double",
+        |_, _, _| Ok(Value::Num(f64::MIN_POSITIVE).into()),
+    ),
+    pure(
+        "intmax",
+        0,
+        1,
+        "intmax: the largest int32 value (2147483647)",
+        |_, _, _| Ok(Value::Num(2147483647.0).into()),
+    ),
+    pure(
+        "intmin",
+        0,
+        1,
+        "intmin: the smallest int32 value",
+        |_, _, _| Ok(Value::Num(-2147483648.0).into()),
+    ),
+    pure("true", 0, VARIADIC, "true: logical 1", |_, a, _| {
+        logical_filled(a, true)
+    }),
+    pure("false", 0, VARIADIC, "false: logical 0", |_, a, _| {
+        logical_filled(a, false)
+    }),
+    pure("i", 0, 0, "i: the imaginary unit", |_, _, _| {
+        Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())
+    }),
+    pure("j", 0, 0, "j: the imaginary unit", |_, _, _| {
+        Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())
+    }),
+    pure(
+        "cell",
+        0,
+        VARIADIC,
+        "cell(n), cell(r, c): a cell array of empty matrices",
+        cell,
+    ),
+    pure(
+        "struct",
+        0,
+        VARIADIC,
+        "struct('a', 1, 'b', 2): a struct with those fields",
+        make_struct,
+    ),
+    pure(
+        "colon",
+        2,
+        3,
+        "colon(a, b), colon(a, s, b): the range a:s:b",
+        colon,
+    ),
 ];
 
 fn filled(args: &[Value], v: f64, name: &str) -> EvalResult<Outputs> {
@@ -84,9 +204,7 @@ fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let n = n as usize;
     let data: Vec<f64> = (0..n)
         .map(|k| {
-            if n == 1 {
-                b
-            } else if k == n - 1 {
+            if n == 1 || k == n - 1 {
                 b
             } else {
                 a + (b - a) * k as f64 / (n - 1) as f64
@@ -173,7 +291,12 @@ fn repmat(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
                     data.push(c.data[(jj % k) * r + ii % r].clone());
                 }
             }
-            Ok(Value::Cell(Rc::new(CellArray { rows: r * m, cols: k * n, data })).into())
+            Ok(Value::Cell(Rc::new(CellArray {
+                rows: r * m,
+                cols: k * n,
+                data,
+            }))
+            .into())
         }
         v => {
             let a = v.to_array()?;
@@ -217,7 +340,7 @@ fn reshape(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let known: usize = dims.iter().flatten().product();
     let dims: Vec<usize> = dims
         .iter()
-        .map(|d| d.unwrap_or(if known == 0 { 0 } else { n / known }))
+        .map(|d| d.unwrap_or(n.checked_div(known).unwrap_or(0)))
         .collect();
     let (r, c) = match dims.as_slice() {
         [r, c, rest @ ..] if rest.iter().all(|&x| x == 1) => (*r, *c),
@@ -231,31 +354,44 @@ fn reshape(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         )));
     }
     match &args[0] {
-        Value::Cell(cell) => Ok(Value::Cell(Rc::new(CellArray { rows: r, cols: c, data: cell.data.clone() })).into()),
+        Value::Cell(cell) => Ok(Value::Cell(Rc::new(CellArray {
+            rows: r,
+            cols: c,
+            data: cell.data.clone(),
+        }))
+        .into()),
         v => Ok(Value::from_array(v.to_array()?.into_owned().reshaped(r, c)).into()),
     }
 }
 
 fn cell(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let (r, c) = dims_args(args, "cell")?;
-    Ok(Value::Cell(Rc::new(CellArray { rows: r, cols: c, data: vec![Value::empty(); r * c] })).into())
+    Ok(Value::Cell(Rc::new(CellArray {
+        rows: r,
+        cols: c,
+        data: vec![Value::empty(); r * c],
+    }))
+    .into())
 }
 
 fn make_struct(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-    if args.len() % 2 != 0 {
-        return Err(invalid("struct: additional arguments must occur as \"field\", VALUE pairs"));
+    if !args.len().is_multiple_of(2) {
+        return Err(invalid(
+            "struct: additional arguments must occur as \"field\", VALUE pairs",
+        ));
     }
     let mut s = Struct::new();
     for pair in args.chunks(2) {
         let name = pair[0].to_str("struct: field name")?;
-        let v = match &pair[1] {
-            // struct('a', {x}) stores x, as MATLAB does for 1×1 cells.
-            Value::Cell(c) if c.data.len() == 1 => c.data[0].clone(),
-            Value::Cell(c) if !c.data.is_empty() => {
-                return Err(invalid("struct: struct arrays (cell values with several elements) are not supported"))
-            }
-            other => other.clone(),
-        };
+        let v =
+            match &pair[1] {
+                // struct('a', {x}) stores x, as MATLAB does for 1×1 cells.
+                Value::Cell(c) if c.data.len() == 1 => c.data[0].clone(),
+                Value::Cell(c) if !c.data.is_empty() => return Err(invalid(
+                    "struct: struct arrays (cell values with several elements) are not supported",
+                )),
+                other => other.clone(),
+            };
         s.set(&name, v);
     }
     Ok(Value::Struct(Rc::new(s)).into())
@@ -272,7 +408,9 @@ fn colon(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     if n > super::super::index::MAX_ELEMENTS {
         return Err(invalid("colon: range too large"));
     }
-    let data = (0..n).map(|k| super::super::interp::range_element(a, s, b, n, k)).collect();
+    let data = (0..n)
+        .map(|k| super::super::interp::range_element(a, s, b, n, k))
+        .collect();
     let _ = NumClass::Double;
     Ok(Value::row(data).into())
 }

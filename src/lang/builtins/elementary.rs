@@ -32,9 +32,12 @@ fn apply(u: &Unary, v: &Value, name: &str) -> EvalResult<Outputs> {
         Value::Complex(c) => return Ok(Value::complex((u.complex)(*c)).into()),
         _ => {}
     }
-    let a = v
-        .to_array()
-        .map_err(|_| type_error(format!("{name}: argument must be numeric, not {}", v.class_name())))?;
+    let a = v.to_array().map_err(|_| {
+        type_error(format!(
+            "{name}: argument must be numeric, not {}",
+            v.class_name()
+        ))
+    })?;
     if !a.is_complex() && a.re().iter().all(|&x| (u.real_domain)(x)) {
         let re = a.re().iter().map(|&x| (u.real)(x)).collect();
         return Ok(Value::from_array(Array::new(a.rows(), a.cols(), re)).into());
@@ -45,7 +48,11 @@ fn apply(u: &Unary, v: &Value, name: &str) -> EvalResult<Outputs> {
 macro_rules! unary {
     ($fname:ident, $real:expr, $complex:expr, $domain:expr) => {
         fn $fname(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-            let u = Unary { real: $real, complex: $complex, real_domain: $domain };
+            let u = Unary {
+                real: $real,
+                complex: $complex,
+                real_domain: $domain,
+            };
             apply(&u, &args[0], stringify!($fname))
         }
     };
@@ -63,16 +70,38 @@ unary!(log2, f64::log2, |c| c.log2(), |x| x >= 0.0 || x.is_nan());
 unary!(sin, f64::sin, |c| c.sin(), always);
 unary!(cos, f64::cos, |c| c.cos(), always);
 unary!(tan, f64::tan, |c| c.tan(), always);
-unary!(asin, f64::asin, |c| c.asin(), |x| (-1.0..=1.0).contains(&x) || x.is_nan());
-unary!(acos, f64::acos, |c| c.acos(), |x| (-1.0..=1.0).contains(&x) || x.is_nan());
+unary!(asin, f64::asin, |c| c.asin(), |x| (-1.0..=1.0).contains(&x)
+    || x.is_nan());
+unary!(acos, f64::acos, |c| c.acos(), |x| (-1.0..=1.0).contains(&x)
+    || x.is_nan());
 unary!(atan, f64::atan, |c| c.atan(), always);
 unary!(sinh, f64::sinh, |c| c.sinh(), always);
 unary!(cosh, f64::cosh, |c| c.cosh(), always);
 unary!(tanh, f64::tanh, |c| c.tanh(), always);
-unary!(floor, f64::floor, |c| Complex64::new(c.re.floor(), c.im.floor()), always);
-unary!(ceil, f64::ceil, |c| Complex64::new(c.re.ceil(), c.im.ceil()), always);
-unary!(round, round_half_away, |c| Complex64::new(c.re.round(), c.im.round()), always);
-unary!(fix, f64::trunc, |c| Complex64::new(c.re.trunc(), c.im.trunc()), always);
+unary!(
+    floor,
+    f64::floor,
+    |c| Complex64::new(c.re.floor(), c.im.floor()),
+    always
+);
+unary!(
+    ceil,
+    f64::ceil,
+    |c| Complex64::new(c.re.ceil(), c.im.ceil()),
+    always
+);
+unary!(
+    round,
+    round_half_away,
+    |c| Complex64::new(c.re.round(), c.im.round()),
+    always
+);
+unary!(
+    fix,
+    f64::trunc,
+    |c| Complex64::new(c.re.trunc(), c.im.trunc()),
+    always
+);
 unary!(conj, |x| x, |c| c.conj(), always);
 
 fn real_valued(v: &Value, name: &str, f: impl Fn(Complex64) -> f64) -> EvalResult<Outputs> {
@@ -80,9 +109,12 @@ fn real_valued(v: &Value, name: &str, f: impl Fn(Complex64) -> f64) -> EvalResul
         Value::Num(x) => Ok(Value::Num(f(Complex64::new(*x, 0.0))).into()),
         Value::Complex(c) => Ok(Value::Num(f(*c)).into()),
         _ => {
-            let a = v
-                .to_array()
-                .map_err(|_| type_error(format!("{name}: argument must be numeric, not {}", v.class_name())))?;
+            let a = v.to_array().map_err(|_| {
+                type_error(format!(
+                    "{name}: argument must be numeric, not {}",
+                    v.class_name()
+                ))
+            })?;
             let re = (0..a.len()).map(|k| f(a.get_c(k))).collect();
             Ok(Value::from_array(Array::new(a.rows(), a.cols(), re)).into())
         }
@@ -90,7 +122,13 @@ fn real_valued(v: &Value, name: &str, f: impl Fn(Complex64) -> f64) -> EvalResul
 }
 
 fn abs(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-    real_valued(&args[0], "abs", |c| if c.im == 0.0 { c.re.abs() } else { c.norm() })
+    real_valued(&args[0], "abs", |c| {
+        if c.im == 0.0 {
+            c.re.abs()
+        } else {
+            c.norm()
+        }
+    })
 }
 
 fn angle(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -134,8 +172,10 @@ fn binary_real(args: &[Value], name: &str, f: impl Fn(f64, f64) -> f64) -> EvalR
     let mut out = Vec::with_capacity(r * c);
     for j in 0..c {
         for i in 0..r {
-            let x = a.re()[if a.cols() == 1 { 0 } else { j } * a.rows() + if a.rows() == 1 { 0 } else { i }];
-            let y = b.re()[if b.cols() == 1 { 0 } else { j } * b.rows() + if b.rows() == 1 { 0 } else { i }];
+            let x = a.re()
+                [if a.cols() == 1 { 0 } else { j } * a.rows() + if a.rows() == 1 { 0 } else { i }];
+            let y = b.re()
+                [if b.cols() == 1 { 0 } else { j } * b.rows() + if b.rows() == 1 { 0 } else { i }];
             out.push(f(x, y));
         }
     }
@@ -182,9 +222,21 @@ fn hypot(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 }
 
 pub const BUILTINS: &[Builtin] = &[
-    pure("sqrt", 1, 1, "sqrt(x): square root (complex for negative x)", sqrt),
+    pure(
+        "sqrt",
+        1,
+        1,
+        "sqrt(x): square root (complex for negative x)",
+        sqrt,
+    ),
     pure("exp", 1, 1, "exp(x): e to the power x", exp),
-    pure("log", 1, 1, "log(x): natural logarithm (complex for negative x)", log),
+    pure(
+        "log",
+        1,
+        1,
+        "log(x): natural logarithm (complex for negative x)",
+        log,
+    ),
     pure("log10", 1, 1, "log10(x): base-10 logarithm", log10),
     pure("log2", 1, 1, "log2(x): base-2 logarithm", log2),
     pure("sin", 1, 1, "sin(x): sine of x in radians", sin),
@@ -193,19 +245,55 @@ pub const BUILTINS: &[Builtin] = &[
     pure("asin", 1, 1, "asin(x): inverse sine", asin),
     pure("acos", 1, 1, "acos(x): inverse cosine", acos),
     pure("atan", 1, 1, "atan(x): inverse tangent", atan),
-    pure("atan2", 2, 2, "atan2(y, x): four-quadrant inverse tangent", atan2),
-    pure("hypot", 2, 2, "hypot(a, b): sqrt(a^2 + b^2) without overflow", hypot),
+    pure(
+        "atan2",
+        2,
+        2,
+        "atan2(y, x): four-quadrant inverse tangent",
+        atan2,
+    ),
+    pure(
+        "hypot",
+        2,
+        2,
+        "hypot(a, b): sqrt(a^2 + b^2) without overflow",
+        hypot,
+    ),
     pure("sinh", 1, 1, "sinh(x): hyperbolic sine", sinh),
     pure("cosh", 1, 1, "cosh(x): hyperbolic cosine", cosh),
     pure("tanh", 1, 1, "tanh(x): hyperbolic tangent", tanh),
     pure("floor", 1, 1, "floor(x): round towards -Inf", floor),
     pure("ceil", 1, 1, "ceil(x): round towards +Inf", ceil),
-    pure("round", 1, 1, "round(x): round to nearest, halves away from zero", round),
+    pure(
+        "round",
+        1,
+        1,
+        "round(x): round to nearest, halves away from zero",
+        round,
+    ),
     pure("fix", 1, 1, "fix(x): round towards zero", fix),
-    pure("mod", 2, 2, "mod(x, y): remainder with the sign of y", mod_b),
-    pure("rem", 2, 2, "rem(x, y): remainder with the sign of x", rem_b),
+    pure(
+        "mod",
+        2,
+        2,
+        "mod(x, y): remainder with the sign of y",
+        mod_b,
+    ),
+    pure(
+        "rem",
+        2,
+        2,
+        "rem(x, y): remainder with the sign of x",
+        rem_b,
+    ),
     pure("sign", 1, 1, "sign(x): -1, 0 or 1", sign),
-    pure("abs", 1, 1, "abs(x): absolute value or complex modulus", abs),
+    pure(
+        "abs",
+        1,
+        1,
+        "abs(x): absolute value or complex modulus",
+        abs,
+    ),
     pure("angle", 1, 1, "angle(z): phase angle in radians", angle),
     pure("real", 1, 1, "real(z): real part", real),
     pure("imag", 1, 1, "imag(z): imaginary part", imag),

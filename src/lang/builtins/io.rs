@@ -14,22 +14,109 @@ use super::{pure, Builtin, Outputs, VARIADIC};
 
 pub const BUILTINS: &[Builtin] = &[
     pure("disp", 1, 1, "disp(x): show x without its name", disp),
-    pure("display", 1, 1, "display(x): show x as a statement without ';' would", display_fn),
-    pure("fprintf", 0, VARIADIC, "fprintf(format, args...): formatted output (fprintf(1, ...) too)", fprintf),
-    pure("printf", 0, VARIADIC, "printf(format, args...): formatted output", fprintf),
-    pure("sprintf", 1, VARIADIC, "sprintf(format, args...): formatted text", sprintf),
-    pure("num2str", 1, 2, "num2str(x), num2str(x, digits), num2str(x, format): number as text", num2str),
-    pure("mat2str", 1, 2, "mat2str(A), mat2str(A, digits): text that evaluates to A", mat2str),
-    pure("error", 1, VARIADIC, "error(message), error(id, format, args...): raise an error", error),
-    pure("warning", 0, VARIADIC, "warning(message), warning off, warning on: print a warning", warning),
-    pure("format", 0, 1, "format short | format long: digits shown", format),
+    pure(
+        "display",
+        1,
+        1,
+        "display(x): show x as a statement without ';' would",
+        display_fn,
+    ),
+    pure(
+        "fprintf",
+        0,
+        VARIADIC,
+        "fprintf(format, args...): formatted output (fprintf(1, ...) too)",
+        fprintf,
+    ),
+    pure(
+        "printf",
+        0,
+        VARIADIC,
+        "printf(format, args...): formatted output",
+        fprintf,
+    ),
+    pure(
+        "sprintf",
+        1,
+        VARIADIC,
+        "sprintf(format, args...): formatted text",
+        sprintf,
+    ),
+    pure(
+        "num2str",
+        1,
+        2,
+        "num2str(x), num2str(x, digits), num2str(x, format): number as text",
+        num2str,
+    ),
+    pure(
+        "mat2str",
+        1,
+        2,
+        "mat2str(A), mat2str(A, digits): text that evaluates to A",
+        mat2str,
+    ),
+    pure(
+        "error",
+        1,
+        VARIADIC,
+        "error(message), error(id, format, args...): raise an error",
+        error,
+    ),
+    pure(
+        "warning",
+        0,
+        VARIADIC,
+        "warning(message), warning off, warning on: print a warning",
+        warning,
+    ),
+    pure(
+        "format",
+        0,
+        1,
+        "format short | format long: digits shown",
+        format,
+    ),
     pure("tic", 0, 0, "tic: start a stopwatch", tic),
     pure("toc", 0, 1, "toc: seconds since tic", toc),
-    pure("clc", 0, 0, "clc: clear the screen (does nothing in scripts)", |_, _, _| Ok(Outputs::None)),
-    pure("beep", 0, 0, "beep: does nothing", |_, _, _| Ok(Outputs::None)),
-    pure("more", 0, 1, "more off: does nothing (no pager)", |_, _, _| Ok(Outputs::None)),
-    pure("pause", 0, 1, "pause(t): does nothing in odelab (scripts never wait)", |_, _, _| Ok(Outputs::None)),
-    pure("drawnow", 0, VARIADIC, "drawnow: does nothing", |_, _, _| Ok(Outputs::None)),
+    pure(
+        "clc",
+        0,
+        0,
+        "clc: clear the screen (does nothing in scripts)",
+        |_, _, _| Ok(Outputs::None),
+    ),
+    pure("beep", 0, 0, "beep: does nothing", |_, _, _| {
+        Ok(Outputs::None)
+    }),
+    pure(
+        "more",
+        0,
+        1,
+        "more off: does nothing (no pager)",
+        |_, _, _| Ok(Outputs::None),
+    ),
+    pure(
+        "pause",
+        0,
+        1,
+        "pause(t): does nothing in odelab (scripts never wait)",
+        |_, _, _| Ok(Outputs::None),
+    ),
+    pure(
+        "help",
+        0,
+        1,
+        "help NAME: show the help of a builtin; help: list them",
+        help,
+    ),
+    pure(
+        "drawnow",
+        0,
+        VARIADIC,
+        "drawnow: does nothing",
+        |_, _, _| Ok(Outputs::None),
+    ),
 ];
 
 fn disp(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -52,14 +139,22 @@ fn format(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     ctx.format = match which.as_str() {
         "long" | "longg" | "long g" => Format::Long,
         "short" | "shortg" | "short g" | "compact" | "loose" => Format::Short,
-        other => return Err(invalid(format!("format: unknown format '{other}' (use short or long)"))),
+        other => {
+            return Err(invalid(format!(
+                "format: unknown format '{other}' (use short or long)"
+            )))
+        }
     };
     Ok(Outputs::None)
 }
 
 fn tic(ctx: &mut Ctx, _: &[Value], nargout: usize) -> EvalResult<Outputs> {
     ctx.tic = Some(std::time::Instant::now());
-    Ok(if nargout > 0 { Value::Num(0.0).into() } else { Outputs::None })
+    Ok(if nargout > 0 {
+        Value::Num(0.0).into()
+    } else {
+        Outputs::None
+    })
 }
 
 fn toc(ctx: &mut Ctx, _: &[Value], nargout: usize) -> EvalResult<Outputs> {
@@ -76,22 +171,39 @@ fn toc(ctx: &mut Ctx, _: &[Value], nargout: usize) -> EvalResult<Outputs> {
 
 fn error(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     if let Value::Struct(s) = &args[0] {
-        let message = s.get("message").and_then(|m| m.to_str("").ok()).unwrap_or_default();
-        let identifier = s.get("identifier").and_then(|m| m.to_str("").ok()).unwrap_or_default();
-        return Err(ErrorKind::User { identifier, message }.into());
+        let message = s
+            .get("message")
+            .and_then(|m| m.to_str("").ok())
+            .unwrap_or_default();
+        let identifier = s
+            .get("identifier")
+            .and_then(|m| m.to_str("").ok())
+            .unwrap_or_default();
+        return Err(ErrorKind::User {
+            identifier,
+            message,
+        }
+        .into());
     }
     let first = args[0].to_str("error: message")?;
     // error('pkg:id', fmt, ...) when the first argument looks like an id
     // and more arguments follow (or it has no spaces and a colon).
     let looks_like_id = first.contains(':') && !first.contains(' ') && !first.ends_with(':');
     let (identifier, message) = if looks_like_id && args.len() > 1 {
-        (first, format_text(&args[1].to_str("error: format")?, &args[2..])?)
+        (
+            first,
+            format_text(&args[1].to_str("error: format")?, &args[2..])?,
+        )
     } else if args.len() > 1 {
         (String::new(), format_text(&first, &args[1..])?)
     } else {
         (String::new(), first)
     };
-    Err(ErrorKind::User { identifier, message }.into())
+    Err(ErrorKind::User {
+        identifier,
+        message,
+    }
+    .into())
 }
 
 fn warning(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -378,7 +490,11 @@ pub fn c_general(x: f64, prec: usize, alt: bool) -> String {
 fn strip_zeros(s: &str) -> String {
     match s.split_once('e') {
         Some((m, e)) => {
-            let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+            let m = if m.contains('.') {
+                m.trim_end_matches('0').trim_end_matches('.')
+            } else {
+                m
+            };
             format!("{m}e{e}")
         }
         None => {
@@ -409,7 +525,12 @@ fn format_num(x: f64, spec: &Spec) -> String {
                 special(x)
             } else if x.fract() != 0.0 {
                 // MATLAB prints non-integers given to %d in %e form.
-                let alt = Spec { flags: spec.flags.clone(), width: spec.width, precision: spec.precision, conv: 'e' };
+                let alt = Spec {
+                    flags: spec.flags.clone(),
+                    width: spec.width,
+                    precision: spec.precision,
+                    conv: 'e',
+                };
                 return format_num(x, &alt);
             } else {
                 format!("{}", x as i128)
@@ -449,7 +570,9 @@ fn format_num(x: f64, spec: &Spec) -> String {
                 }
             }
         }
-        'c' => char::from_u32(x as u32).map(String::from).unwrap_or_default(),
+        'c' => char::from_u32(x as u32)
+            .map(String::from)
+            .unwrap_or_default(),
         's' => {
             // A number printed with %s is shown in shortest form.
             let s = c_general(x, 15, false);
@@ -464,7 +587,10 @@ fn format_num(x: f64, spec: &Spec) -> String {
 pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
     let pieces = parse_format(fmt);
     let items = flatten_args(args)?;
-    let n_specs = pieces.iter().filter(|p| matches!(p, Piece::Spec(_))).count();
+    let n_specs = pieces
+        .iter()
+        .filter(|p| matches!(p, Piece::Spec(_)))
+        .count();
     let mut out = String::new();
     if n_specs == 0 {
         for p in &pieces {
@@ -490,13 +616,7 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
                     };
                     k += 1;
                     match item {
-                        Item::Num(x) => {
-                            if matches!(spec.conv, 's') {
-                                out.push_str(&format_num(*x, spec));
-                            } else {
-                                out.push_str(&format_num(*x, spec));
-                            }
-                        }
+                        Item::Num(x) => out.push_str(&format_num(*x, spec)),
                         Item::Text(t) => {
                             if matches!(spec.conv, 's' | 'c') {
                                 let t = match spec.precision {
@@ -507,7 +627,15 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
                             } else {
                                 // A string for a numeric spec: its characters
                                 // are printed as text, as MATLAB does.
-                                out.push_str(&pad(t.clone(), &Spec { flags: spec.flags.clone(), width: spec.width, precision: None, conv: 's' }));
+                                out.push_str(&pad(
+                                    t.clone(),
+                                    &Spec {
+                                        flags: spec.flags.clone(),
+                                        width: spec.width,
+                                        precision: None,
+                                        conv: 's',
+                                    },
+                                ));
                             }
                         }
                     }
@@ -531,11 +659,19 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     }
     if let Some(f) = args.get(1) {
         if f.is_string() {
-            return Ok(Value::str(&format_text(&f.to_str("num2str: format")?, std::slice::from_ref(v))?).into());
+            return Ok(Value::str(&format_text(
+                &f.to_str("num2str: format")?,
+                std::slice::from_ref(v),
+            )?)
+            .into());
         }
         let digits = f.to_usize("num2str: precision")?.clamp(1, 17);
         let a = v.to_array()?;
-        let parts: Vec<String> = a.re().iter().map(|&x| c_general(x, digits, false)).collect();
+        let parts: Vec<String> = a
+            .re()
+            .iter()
+            .map(|&x| c_general(x, digits, false))
+            .collect();
         return Ok(Value::str(&parts.join("  ")).into());
     }
     let a = v.to_array()?;
@@ -557,7 +693,9 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let w = cells.iter().map(|s| s.len()).max().unwrap_or(0);
     let mut lines = Vec::new();
     for r in 0..a.rows() {
-        let row: Vec<String> = (0..a.cols()).map(|c| format!("{:>w$}", cells[c * a.rows() + r])).collect();
+        let row: Vec<String> = (0..a.cols())
+            .map(|c| format!("{:>w$}", cells[c * a.rows() + r]))
+            .collect();
         lines.push(row.join("  "));
     }
     let _ = NumClass::Char;
@@ -584,7 +722,11 @@ fn num_scalar(x: f64) -> String {
     if x.fract() == 0.0 && x.abs() < 1e15 {
         return format!("{}", x as i128);
     }
-    let digits = if x == 0.0 { 0 } else { x.abs().log10().floor() as i32 };
+    let digits = if x == 0.0 {
+        0
+    } else {
+        x.abs().log10().floor() as i32
+    };
     let sig = (digits + 5).clamp(5, 16) as usize;
     c_general(x, sig, false)
 }
@@ -604,7 +746,11 @@ fn mat2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         let c = a.get_c(k);
         let f = |x: f64| {
             if logical {
-                if x != 0.0 { "true".into() } else { "false".into() }
+                if x != 0.0 {
+                    "true".into()
+                } else {
+                    "false".into()
+                }
             } else {
                 c_general(x, digits, false)
             }
@@ -620,7 +766,36 @@ fn mat2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         return Ok(Value::str(&one(0)).into());
     }
     let rows: Vec<String> = (0..a.rows())
-        .map(|r| (0..a.cols()).map(|c| one(c * a.rows() + r)).collect::<Vec<_>>().join(" "))
+        .map(|r| {
+            (0..a.cols())
+                .map(|c| one(c * a.rows() + r))
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
         .collect();
     Ok(Value::str(&format!("[{}]", rows.join(";"))).into())
+}
+
+fn help(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    match args.first() {
+        None => {
+            let mut names: Vec<&str> = super::all().iter().map(|b| b.name).collect();
+            names.sort_unstable();
+            ctx.print(&format!(
+                "Builtins (type `help NAME` for one):\n{}\n",
+                names.join(" ")
+            ));
+        }
+        Some(v) => {
+            let name = v.to_str("help: name")?;
+            match super::lookup(&name) {
+                Some(k) => {
+                    let b = super::get(k);
+                    ctx.print(&format!("{}\n", b.help));
+                }
+                None => return Err(invalid(format!("help: no builtin called '{name}'"))),
+            }
+        }
+    }
+    Ok(Outputs::None)
 }

@@ -14,94 +14,366 @@ use super::super::value::{CellArray, Struct, Value};
 use super::{higher, pure, Builtin, Outputs, VARIADIC};
 
 pub const BUILTINS: &[Builtin] = &[
-    pure("size", 1, 2, "size(A): [rows cols]; size(A, d): size along d; [r, c] = size(A)", size),
-    pure("length", 1, 1, "length(A): the largest dimension (0 if empty)", |_, a, _| {
-        let (r, c) = a[0].size();
-        Ok(Value::Num(if r * c == 0 { 0.0 } else { r.max(c) as f64 }).into())
+    pure(
+        "size",
+        1,
+        2,
+        "size(A): [rows cols]; size(A, d): size along d; [r, c] = size(A)",
+        size,
+    ),
+    pure(
+        "length",
+        1,
+        1,
+        "length(A): the largest dimension (0 if empty)",
+        |_, a, _| {
+            let (r, c) = a[0].size();
+            Ok(Value::Num(if r * c == 0 { 0.0 } else { r.max(c) as f64 }).into())
+        },
+    ),
+    pure("numel", 1, 1, "numel(A): number of elements", |_, a, _| {
+        Ok(Value::Num(a[0].numel() as f64).into())
     }),
-    pure("numel", 1, 1, "numel(A): number of elements", |_, a, _| Ok(Value::Num(a[0].numel() as f64).into())),
-    pure("ndims", 1, 1, "ndims(A): number of dimensions (2)", |_, _, _| Ok(Value::Num(2.0).into())),
-    pure("isempty", 1, 1, "isempty(A): true when A has no elements", |_, a, _| Ok(Value::Bool(a[0].numel() == 0).into())),
-    pure("isscalar", 1, 1, "isscalar(A): true when A is 1-by-1", |_, a, _| Ok(Value::Bool(a[0].size() == (1, 1)).into())),
-    pure("isvector", 1, 1, "isvector(A): true when A is 1-by-n or n-by-1", |_, a, _| {
-        let (r, c) = a[0].size();
-        Ok(Value::Bool((r == 1 || c == 1) && r * c >= 1).into())
+    pure(
+        "ndims",
+        1,
+        1,
+        "ndims(A): number of dimensions (2)",
+        |_, _, _| Ok(Value::Num(2.0).into()),
+    ),
+    pure(
+        "isempty",
+        1,
+        1,
+        "isempty(A): true when A has no elements",
+        |_, a, _| Ok(Value::Bool(a[0].numel() == 0).into()),
+    ),
+    pure(
+        "isscalar",
+        1,
+        1,
+        "isscalar(A): true when A is 1-by-1",
+        |_, a, _| Ok(Value::Bool(a[0].size() == (1, 1)).into()),
+    ),
+    pure(
+        "isvector",
+        1,
+        1,
+        "isvector(A): true when A is 1-by-n or n-by-1",
+        |_, a, _| {
+            let (r, c) = a[0].size();
+            Ok(Value::Bool((r == 1 || c == 1) && r * c >= 1).into())
+        },
+    ),
+    pure(
+        "ismatrix",
+        1,
+        1,
+        "ismatrix(A): true for 2-D arrays",
+        |_, _, _| Ok(Value::Bool(true).into()),
+    ),
+    pure(
+        "isrow",
+        1,
+        1,
+        "isrow(A): true when A is 1-by-n",
+        |_, a, _| Ok(Value::Bool(a[0].size().0 == 1).into()),
+    ),
+    pure(
+        "iscolumn",
+        1,
+        1,
+        "iscolumn(A): true when A is n-by-1",
+        |_, a, _| Ok(Value::Bool(a[0].size().1 == 1).into()),
+    ),
+    pure(
+        "isreal",
+        1,
+        1,
+        "isreal(A): true when A has no imaginary part",
+        |_, a, _| {
+            Ok(Value::Bool(match &a[0] {
+                Value::Complex(_) => false,
+                Value::Array(x) => !x.is_complex(),
+                _ => true,
+            })
+            .into())
+        },
+    ),
+    pure(
+        "isnumeric",
+        1,
+        1,
+        "isnumeric(A): true for double arrays",
+        |_, a, _| Ok(Value::Bool(a[0].class_name() == "double").into()),
+    ),
+    pure(
+        "ischar",
+        1,
+        1,
+        "ischar(A): true for char arrays",
+        |_, a, _| Ok(Value::Bool(a[0].is_string()).into()),
+    ),
+    pure(
+        "iscell",
+        1,
+        1,
+        "iscell(A): true for cell arrays",
+        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Cell(_))).into()),
+    ),
+    pure(
+        "isstruct",
+        1,
+        1,
+        "isstruct(A): true for structs",
+        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Struct(_))).into()),
+    ),
+    pure(
+        "islogical",
+        1,
+        1,
+        "islogical(A): true for logical arrays",
+        |_, a, _| Ok(Value::Bool(a[0].class_name() == "logical").into()),
+    ),
+    pure(
+        "is_function_handle",
+        1,
+        1,
+        "is_function_handle(f): true for function handles",
+        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Func(_))).into()),
+    ),
+    pure("isnan", 1, 1, "isnan(A): true where A is NaN", |_, a, _| {
+        predicate(&a[0], |re, im| re.is_nan() || im.is_nan())
     }),
-    pure("ismatrix", 1, 1, "ismatrix(A): true for 2-D arrays", |_, _, _| Ok(Value::Bool(true).into())),
-    pure("isrow", 1, 1, "isrow(A): true when A is 1-by-n", |_, a, _| Ok(Value::Bool(a[0].size().0 == 1).into())),
-    pure("iscolumn", 1, 1, "iscolumn(A): true when A is n-by-1", |_, a, _| Ok(Value::Bool(a[0].size().1 == 1).into())),
-    pure("isreal", 1, 1, "isreal(A): true when A has no imaginary part", |_, a, _| {
-        Ok(Value::Bool(match &a[0] {
-            Value::Complex(_) => false,
-            Value::Array(x) => !x.is_complex(),
-            _ => true,
-        })
-        .into())
-    }),
-    pure("isnumeric", 1, 1, "isnumeric(A): true for double arrays", |_, a, _| Ok(Value::Bool(a[0].class_name() == "double").into())),
-    pure("ischar", 1, 1, "ischar(A): true for char arrays", |_, a, _| Ok(Value::Bool(a[0].is_string()).into())),
-    pure("iscell", 1, 1, "iscell(A): true for cell arrays", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Cell(_))).into())),
-    pure("isstruct", 1, 1, "isstruct(A): true for structs", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Struct(_))).into())),
-    pure("islogical", 1, 1, "islogical(A): true for logical arrays", |_, a, _| Ok(Value::Bool(a[0].class_name() == "logical").into())),
-    pure("is_function_handle", 1, 1, "is_function_handle(f): true for function handles", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Func(_))).into())),
-    pure("isnan", 1, 1, "isnan(A): true where A is NaN", |_, a, _| predicate(&a[0], |re, im| re.is_nan() || im.is_nan())),
-    pure("isinf", 1, 1, "isinf(A): true where A is infinite", |_, a, _| predicate(&a[0], |re, im| re.is_infinite() || im.is_infinite())),
-    pure("isfinite", 1, 1, "isfinite(A): true where A is finite", |_, a, _| predicate(&a[0], |re, im| re.is_finite() && im.is_finite())),
-    pure("class", 1, 1, "class(A): the class name ('double', 'char', ...)", |_, a, _| Ok(Value::str(a[0].class_name()).into())),
-    pure("isa", 2, 2, "isa(A, 'class'): whether A is of that class ('numeric', 'float' too)", isa),
+    pure(
+        "isinf",
+        1,
+        1,
+        "isinf(A): true where A is infinite",
+        |_, a, _| predicate(&a[0], |re, im| re.is_infinite() || im.is_infinite()),
+    ),
+    pure(
+        "isfinite",
+        1,
+        1,
+        "isfinite(A): true where A is finite",
+        |_, a, _| predicate(&a[0], |re, im| re.is_finite() && im.is_finite()),
+    ),
+    pure(
+        "class",
+        1,
+        1,
+        "class(A): the class name ('double', 'char', ...)",
+        |_, a, _| Ok(Value::str(a[0].class_name()).into()),
+    ),
+    pure(
+        "isa",
+        2,
+        2,
+        "isa(A, 'class'): whether A is of that class ('numeric', 'float' too)",
+        isa,
+    ),
     pure("logical", 1, 1, "logical(A): convert to logical", logical),
     pure("double", 1, 1, "double(A): convert to double", |_, a, _| {
         let arr = a[0].to_array()?.into_owned().with_class(NumClass::Double);
         Ok(Value::from_array(arr).into())
     }),
-    pure("char", 1, VARIADIC, "char(A): convert numbers to characters", char_fn),
-    pure("isfield", 2, 2, "isfield(s, 'name'): whether struct s has that field", isfield),
-    pure("fieldnames", 1, 1, "fieldnames(s): the field names as a cell column", fieldnames),
-    pure("rmfield", 2, 2, "rmfield(s, 'name'): s without that field", rmfield),
-    pure("isequal", 2, VARIADIC, "isequal(A, B, ...): whether all are equal in size and value", isequal),
-    pure("strcmp", 2, 2, "strcmp(a, b): whether two strings are equal", |_, a, _| {
-        Ok(Value::Bool(a[0].is_string() == a[1].is_string() && a[0].is_string() && a[0].to_str("")? == a[1].to_str("")?
-            || a[0].numel() == 0 && a[1].numel() == 0 && a[0].is_string() && a[1].is_string()).into())
+    pure(
+        "char",
+        1,
+        VARIADIC,
+        "char(A): convert numbers to characters",
+        char_fn,
+    ),
+    pure(
+        "isfield",
+        2,
+        2,
+        "isfield(s, 'name'): whether struct s has that field",
+        isfield,
+    ),
+    pure(
+        "fieldnames",
+        1,
+        1,
+        "fieldnames(s): the field names as a cell column",
+        fieldnames,
+    ),
+    pure(
+        "rmfield",
+        2,
+        2,
+        "rmfield(s, 'name'): s without that field",
+        rmfield,
+    ),
+    pure(
+        "isequal",
+        2,
+        VARIADIC,
+        "isequal(A, B, ...): whether all are equal in size and value",
+        isequal,
+    ),
+    pure(
+        "strcmp",
+        2,
+        2,
+        "strcmp(a, b): whether two strings are equal",
+        |_, a, _| {
+            Ok(Value::Bool(
+                a[0].is_string() == a[1].is_string()
+                    && a[0].is_string()
+                    && a[0].to_str("")? == a[1].to_str("")?
+                    || a[0].numel() == 0
+                        && a[1].numel() == 0
+                        && a[0].is_string()
+                        && a[1].is_string(),
+            )
+            .into())
+        },
+    ),
+    pure(
+        "strcmpi",
+        2,
+        2,
+        "strcmpi(a, b): strcmp ignoring case",
+        |_, a, _| {
+            Ok(Value::Bool(
+                a[0].is_string()
+                    && a[1].is_string()
+                    && a[0].to_str("")?.to_lowercase() == a[1].to_str("")?.to_lowercase(),
+            )
+            .into())
+        },
+    ),
+    pure("upper", 1, 1, "upper(s): upper-case", |_, a, _| {
+        Ok(Value::str(&a[0].to_str("upper")?.to_uppercase()).into())
     }),
-    pure("strcmpi", 2, 2, "strcmpi(a, b): strcmp ignoring case", |_, a, _| {
-        Ok(Value::Bool(a[0].is_string() && a[1].is_string() && a[0].to_str("")?.to_lowercase() == a[1].to_str("")?.to_lowercase()).into())
+    pure("lower", 1, 1, "lower(s): lower-case", |_, a, _| {
+        Ok(Value::str(&a[0].to_str("lower")?.to_lowercase()).into())
     }),
-    pure("upper", 1, 1, "upper(s): upper-case", |_, a, _| Ok(Value::str(&a[0].to_str("upper")?.to_uppercase()).into())),
-    pure("lower", 1, 1, "lower(s): lower-case", |_, a, _| Ok(Value::str(&a[0].to_str("lower")?.to_lowercase()).into())),
-    pure("strtrim", 1, 1, "strtrim(s): without leading and trailing white space", |_, a, _| Ok(Value::str(a[0].to_str("strtrim")?.trim()).into())),
-    pure("strcat", 1, VARIADIC, "strcat(a, b, ...): join strings", |_, a, _| {
-        let mut s = String::new();
-        for v in a {
-            s.push_str(v.to_str("strcat")?.trim_end());
-        }
-        Ok(Value::str(&s).into())
-    }),
-    pure("num2cell", 1, 1, "num2cell(A): a cell array with one element of A per cell", num2cell),
-    pure("func2str", 1, 1, "func2str(f): the text of a function handle", |_, a, _| match &a[0] {
-        Value::Func(f) => Ok(Value::str(&f.text()).into()),
-        _ => Err(type_error("func2str: argument must be a function handle")),
-    }),
-    pure("isvarname", 1, 1, "isvarname(s): whether s is a valid variable name", |_, a, _| {
-        let s = a[0].to_str("isvarname")?;
-        let ok = s.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-        Ok(Value::Bool(ok).into())
-    }),
-    higher("feval", 1, VARIADIC, "feval(f, args...): call a function handle or a function by name", feval),
-    higher("deal", 1, VARIADIC, "[a, b] = deal(x, y): copy inputs to outputs", deal),
-    higher("cellfun", 2, VARIADIC, "cellfun(f, c): apply f to each cell ('UniformOutput', false for a cell result)", cellfun),
-    higher("arrayfun", 2, VARIADIC, "arrayfun(f, A): apply f to each element ('UniformOutput', false for a cell result)", arrayfun),
-    higher("assert", 1, 3, "assert(cond), assert(cond, message), assert(observed, expected, tol)", assert),
-    higher("nargin", 0, 1, "nargin: number of arguments the current function was called with", |it, _, _| {
-        it.nargin().map(|n| Value::Num(n as f64).into()).ok_or_else(|| invalid("'nargin' is only valid inside a function"))
-    }),
-    higher("nargout", 0, 1, "nargout: number of outputs the current function was asked for", |it, _, _| {
-        it.nargout().map(|n| Value::Num(n as f64).into()).ok_or_else(|| invalid("'nargout' is only valid inside a function"))
-    }),
-    higher("exist", 1, 2, "exist('name'): 1 for a variable, 2 for a function, 5 for a builtin, 0 if unknown", exist),
-    higher("isvariable", 1, 1, "isvariable('name'): whether the workspace has that variable", |it, a, _| {
-        let name = a[0].to_str("isvariable")?;
-        Ok(Value::Bool(it.variable(&name).is_some()).into())
-    }),
+    pure(
+        "strtrim",
+        1,
+        1,
+        "strtrim(s): without leading and trailing white space",
+        |_, a, _| Ok(Value::str(a[0].to_str("strtrim")?.trim()).into()),
+    ),
+    pure(
+        "strcat",
+        1,
+        VARIADIC,
+        "strcat(a, b, ...): join strings",
+        |_, a, _| {
+            let mut s = String::new();
+            for v in a {
+                s.push_str(v.to_str("strcat")?.trim_end());
+            }
+            Ok(Value::str(&s).into())
+        },
+    ),
+    pure(
+        "num2cell",
+        1,
+        1,
+        "num2cell(A): a cell array with one element of A per cell",
+        num2cell,
+    ),
+    pure(
+        "func2str",
+        1,
+        1,
+        "func2str(f): the text of a function handle",
+        |_, a, _| match &a[0] {
+            Value::Func(f) => Ok(Value::str(&f.text()).into()),
+            _ => Err(type_error("func2str: argument must be a function handle")),
+        },
+    ),
+    pure(
+        "isvarname",
+        1,
+        1,
+        "isvarname(s): whether s is a valid variable name",
+        |_, a, _| {
+            let s = a[0].to_str("isvarname")?;
+            let ok = s.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+                && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+            Ok(Value::Bool(ok).into())
+        },
+    ),
+    higher(
+        "feval",
+        1,
+        VARIADIC,
+        "feval(f, args...): call a function handle or a function by name",
+        feval,
+    ),
+    higher(
+        "deal",
+        1,
+        VARIADIC,
+        "[a, b] = deal(x, y): copy inputs to outputs",
+        deal,
+    ),
+    higher(
+        "cellfun",
+        2,
+        VARIADIC,
+        "cellfun(f, c): apply f to each cell ('UniformOutput', false for a cell result)",
+        cellfun,
+    ),
+    higher(
+        "arrayfun",
+        2,
+        VARIADIC,
+        "arrayfun(f, A): apply f to each element ('UniformOutput', false for a cell result)",
+        arrayfun,
+    ),
+    higher(
+        "assert",
+        1,
+        3,
+        "assert(cond), assert(cond, message), assert(observed, expected, tol)",
+        assert,
+    ),
+    higher(
+        "nargin",
+        0,
+        1,
+        "nargin: number of arguments the current function was called with",
+        |it, _, _| {
+            it.nargin()
+                .map(|n| Value::Num(n as f64).into())
+                .ok_or_else(|| invalid("'nargin' is only valid inside a function"))
+        },
+    ),
+    higher(
+        "nargout",
+        0,
+        1,
+        "nargout: number of outputs the current function was asked for",
+        |it, _, _| {
+            it.nargout()
+                .map(|n| Value::Num(n as f64).into())
+                .ok_or_else(|| invalid("'nargout' is only valid inside a function"))
+        },
+    ),
+    higher(
+        "exist",
+        1,
+        2,
+        "exist('name'): 1 for a variable, 2 for a function, 5 for a builtin, 0 if unknown",
+        exist,
+    ),
+    higher(
+        "isvariable",
+        1,
+        1,
+        "isvariable('name'): whether the workspace has that variable",
+        |it, a, _| {
+            let name = a[0].to_str("isvariable")?;
+            Ok(Value::Bool(it.variable(&name).is_some()).into())
+        },
+    ),
 ];
 
 fn size(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
@@ -146,7 +418,9 @@ fn isa(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 fn logical(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let a = args[0].to_array()?;
     if a.re().iter().any(|v| v.is_nan()) {
-        return Err(type_error("logical: NaN can't be converted to logical value"));
+        return Err(type_error(
+            "logical: NaN can't be converted to logical value",
+        ));
     }
     let data = (0..a.len()).map(|k| a.get_c(k).norm() != 0.0).collect();
     Ok(Value::from_array(Array::logical(a.rows(), a.cols(), data)).into())
@@ -155,13 +429,20 @@ fn logical(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 fn char_fn(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     if args.len() == 1 {
         if let Value::Cell(c) = &args[0] {
-            let strs: Vec<String> = c.data.iter().map(|v| v.to_str("char")).collect::<EvalResult<_>>()?;
+            let strs: Vec<String> = c
+                .data
+                .iter()
+                .map(|v| v.to_str("char"))
+                .collect::<EvalResult<_>>()?;
             return Ok(char_rows(&strs).into());
         }
         let a = args[0].to_array()?.into_owned();
         return Ok(Value::from_array(a.with_class(NumClass::Char)).into());
     }
-    let strs: Vec<String> = args.iter().map(|v| v.to_str("char")).collect::<EvalResult<_>>()?;
+    let strs: Vec<String> = args
+        .iter()
+        .map(|v| v.to_str("char"))
+        .collect::<EvalResult<_>>()?;
     Ok(char_rows(&strs).into())
 }
 
@@ -184,7 +465,11 @@ fn isfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     };
     match &args[1] {
         Value::Cell(c) => {
-            let data = c.data.iter().map(|v| v.to_str("").is_ok_and(|n| s.get(&n).is_some())).collect();
+            let data = c
+                .data
+                .iter()
+                .map(|v| v.to_str("").is_ok_and(|n| s.get(&n).is_some()))
+                .collect();
             Ok(Value::from_array(Array::logical(c.rows, c.cols, data)).into())
         }
         v => Ok(Value::Bool(v.to_str("").is_ok_and(|n| s.get(&n).is_some())).into()),
@@ -196,7 +481,12 @@ fn fieldnames(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         return Err(type_error("fieldnames: Invalid input argument"));
     };
     let data: Vec<Value> = s.fields().map(|(n, _)| Value::str(n)).collect();
-    Ok(Value::Cell(Rc::new(CellArray { rows: data.len(), cols: 1, data })).into())
+    Ok(Value::Cell(Rc::new(CellArray {
+        rows: data.len(),
+        cols: 1,
+        data,
+    }))
+    .into())
 }
 
 fn rmfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -206,7 +496,9 @@ fn rmfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let name = args[1].to_str("rmfield: field name")?;
     let mut s: Struct = (**s).clone();
     if s.remove(&name).is_none() {
-        return Err(invalid(format!("rmfield: structure does not contain remove field {name}")));
+        return Err(invalid(format!(
+            "rmfield: structure does not contain remove field {name}"
+        )));
     }
     Ok(Value::Struct(Rc::new(s)).into())
 }
@@ -215,15 +507,21 @@ fn rmfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 pub fn values_equal(a: &Value, b: &Value) -> bool {
     match (a, b) {
         (Value::Cell(x), Value::Cell(y)) => {
-            x.rows == y.rows && x.cols == y.cols && x.data.iter().zip(&y.data).all(|(p, q)| values_equal(p, q))
+            x.rows == y.rows
+                && x.cols == y.cols
+                && x.data.iter().zip(&y.data).all(|(p, q)| values_equal(p, q))
         }
         (Value::Struct(x), Value::Struct(y)) => {
-            x.len() == y.len() && x.fields().all(|(n, v)| y.get(n).is_some_and(|w| values_equal(v, w)))
+            x.len() == y.len()
+                && x.fields()
+                    .all(|(n, v)| y.get(n).is_some_and(|w| values_equal(v, w)))
         }
         (Value::Func(x), Value::Func(y)) => Rc::ptr_eq(x, y),
         _ => match (a.to_array(), b.to_array()) {
             (Ok(x), Ok(y)) => {
-                x.rows() == y.rows() && x.cols() == y.cols() && (0..x.len()).all(|k| x.get_c(k) == y.get_c(k))
+                x.rows() == y.rows()
+                    && x.cols() == y.cols()
+                    && (0..x.len()).all(|k| x.get_c(k) == y.get_c(k))
             }
             _ => false,
         },
@@ -237,18 +535,37 @@ fn isequal(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 fn num2cell(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let (r, c) = args[0].size();
     let data = match &args[0] {
-        Value::Cell(cell) => cell.data.iter().map(|v| Value::Cell(Rc::new(CellArray { rows: 1, cols: 1, data: vec![v.clone()] }))).collect(),
+        Value::Cell(cell) => cell
+            .data
+            .iter()
+            .map(|v| {
+                Value::Cell(Rc::new(CellArray {
+                    rows: 1,
+                    cols: 1,
+                    data: vec![v.clone()],
+                }))
+            })
+            .collect(),
         v => {
             let a = v.to_array()?;
             (0..a.len())
                 .map(|k| {
-                    let sub = super::super::index::Sub::List { at: vec![k], shape: (1, 1), mask: false };
+                    let sub = super::super::index::Sub::List {
+                        at: vec![k],
+                        shape: (1, 1),
+                        mask: false,
+                    };
                     super::super::index::index(v, &[sub])
                 })
                 .collect::<EvalResult<Vec<_>>>()?
         }
     };
-    Ok(Value::Cell(Rc::new(CellArray { rows: r, cols: c, data })).into())
+    Ok(Value::Cell(Rc::new(CellArray {
+        rows: r,
+        cols: c,
+        data,
+    }))
+    .into())
 }
 
 fn feval(it: &mut Interp, mut args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
@@ -280,10 +597,20 @@ fn uniform_option(args: &mut Vec<Value>) -> EvalResult<bool> {
     Ok(uniform)
 }
 
-fn collect_uniform(results: Vec<Vec<Value>>, rows: usize, cols: usize, uniform: bool, nout: usize, name: &str) -> EvalResult<Outputs> {
+fn collect_uniform(
+    results: Vec<Vec<Value>>,
+    rows: usize,
+    cols: usize,
+    uniform: bool,
+    nout: usize,
+    name: &str,
+) -> EvalResult<Outputs> {
     let mut outs = Vec::with_capacity(nout);
     for o in 0..nout {
-        let column: Vec<Value> = results.iter().map(|r| r.get(o).cloned().unwrap_or_else(Value::empty)).collect();
+        let column: Vec<Value> = results
+            .iter()
+            .map(|r| r.get(o).cloned().unwrap_or_else(Value::empty))
+            .collect();
         if uniform {
             let mut data = Vec::with_capacity(column.len());
             let mut class = NumClass::Double;
@@ -300,12 +627,27 @@ fn collect_uniform(results: Vec<Vec<Value>>, rows: usize, cols: usize, uniform: 
                 data.push(a.re()[0]);
             }
             let arr = Array::new(rows, cols, data);
-            outs.push(Value::from_array(if class == NumClass::Logical && column.iter().all(|v| v.class_name() == "logical") { arr.with_class(NumClass::Logical) } else { arr }));
+            outs.push(Value::from_array(
+                if class == NumClass::Logical && column.iter().all(|v| v.class_name() == "logical")
+                {
+                    arr.with_class(NumClass::Logical)
+                } else {
+                    arr
+                },
+            ));
         } else {
-            outs.push(Value::Cell(Rc::new(CellArray { rows, cols, data: column })));
+            outs.push(Value::Cell(Rc::new(CellArray {
+                rows,
+                cols,
+                data: column,
+            })));
         }
     }
-    Ok(if outs.len() == 1 { Outputs::One(outs.remove(0)) } else { Outputs::Many(outs) })
+    Ok(if outs.len() == 1 {
+        Outputs::One(outs.remove(0))
+    } else {
+        Outputs::Many(outs)
+    })
 }
 
 fn cellfun(it: &mut Interp, mut args: Vec<Value>, nargout: usize) -> EvalResult<Outputs> {
@@ -332,7 +674,9 @@ fn cellfun(it: &mut Interp, mut args: Vec<Value>, nargout: usize) -> EvalResult<
     };
     let (rows, cols) = (first.rows, first.cols);
     if cells.iter().any(|c| c.rows != rows || c.cols != cols) {
-        return Err(invalid("cellfun: all the input arguments must have the same size and shape"));
+        return Err(invalid(
+            "cellfun: all the input arguments must have the same size and shape",
+        ));
     }
     let nout = nargout.max(1);
     let mut results = Vec::with_capacity(rows * cols);
@@ -351,16 +695,26 @@ fn arrayfun(it: &mut Interp, mut args: Vec<Value>, nargout: usize) -> EvalResult
     };
     let (rows, cols) = first.size();
     if args.iter().any(|a| a.size() != (rows, cols)) {
-        return Err(invalid("arrayfun: all the input arguments must have the same size and shape"));
+        return Err(invalid(
+            "arrayfun: all the input arguments must have the same size and shape",
+        ));
     }
     let nout = nargout.max(1);
     let mut results = Vec::with_capacity(rows * cols);
     for k in 0..rows * cols {
-        let sub = super::super::index::Sub::List { at: vec![k], shape: (1, 1), mask: false };
+        let sub = super::super::index::Sub::List {
+            at: vec![k],
+            shape: (1, 1),
+            mask: false,
+        };
         let argv = args
             .iter()
             .map(|a| match a {
-                Value::Cell(c) => Ok(Value::Cell(Rc::new(CellArray { rows: 1, cols: 1, data: vec![c.data[k].clone()] }))),
+                Value::Cell(c) => Ok(Value::Cell(Rc::new(CellArray {
+                    rows: 1,
+                    cols: 1,
+                    data: vec![c.data[k].clone()],
+                }))),
                 _ => super::super::index::index(a, std::slice::from_ref(&sub)),
             })
             .collect::<EvalResult<Vec<_>>>()?;
@@ -408,7 +762,13 @@ fn assert(it: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
             let (a, b) = (obs.to_array()?, exp.to_array()?);
             let (a_len, b_len) = (a.len(), b.len());
             if a_len != b_len && b_len != 1 {
-                return fail(format!("ASSERT errors: dimensions don't match: observed {}x{}, expected {}x{}", a.rows(), a.cols(), b.rows(), b.cols()));
+                return fail(format!(
+                    "ASSERT errors: dimensions don't match: observed {}x{}, expected {}x{}",
+                    a.rows(),
+                    a.cols(),
+                    b.rows(),
+                    b.cols()
+                ));
             }
             for k in 0..a_len {
                 let x = a.get_c(k);
@@ -416,7 +776,10 @@ fn assert(it: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
                 let err = (x - y).norm();
                 // A negative tolerance is relative, as in Octave.
                 let limit = if tol < 0.0 { tol.abs() * y.norm() } else { tol };
-                if err > limit || err.is_nan() != (x.re.is_nan() && y.re.is_nan()) && !(x.re.is_nan() && y.re.is_nan()) {
+                if err > limit
+                    || err.is_nan() != (x.re.is_nan() && y.re.is_nan())
+                        && !(x.re.is_nan() && y.re.is_nan())
+                {
                     return fail(format!(
                         "ASSERT errors: observed {} but expected {} (error {:.3e} exceeds tolerance {:.3e}) at element {}",
                         super::super::display::format_real_scalar(x.re, super::super::display::Format::Long),
