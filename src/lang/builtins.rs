@@ -15,6 +15,7 @@ use super::value::Value;
 
 mod construct;
 mod elementary;
+mod graphics;
 mod io;
 mod linalg;
 mod reduce;
@@ -139,6 +140,7 @@ fn table() -> &'static Table {
             linalg::BUILTINS,
             io::BUILTINS,
             types::BUILTINS,
+            graphics::BUILTINS,
         ] {
             entries.extend_from_slice(family);
         }
