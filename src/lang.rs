@@ -15,6 +15,7 @@ pub mod function;
 pub mod index;
 pub mod interp;
 pub mod ops;
+pub mod scalar;
 pub mod value;
 
 pub use error::{ErrorKind, EvalError};

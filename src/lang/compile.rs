@@ -17,6 +17,7 @@ use crate::syntax::{Span, Spanned};
 use super::array::Array;
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::function::{AnonCode, Callee};
+use super::scalar::{scalar_form, worth_wrapping, Code};
 use super::value::Value;
 
 /// An index into a frame.
@@ -190,6 +191,13 @@ pub enum Node {
     },
     /// A bare `:` subscript.
     Colon,
+    /// A real-scalar fast form of `slow` (see `scalar`), tried first.
+    Scalar {
+        /// The fast form.
+        fast: Code,
+        /// The general form, evaluated when the fast form answers `None`.
+        slow: Box<Node>,
+    },
 }
 
 impl Node {
@@ -211,6 +219,7 @@ impl Node {
             | Node::CellLit { span, .. }
             | Node::Transpose { span, .. }
             | Node::End { span, .. } => Some(*span),
+            Node::Scalar { slow, .. } => slow.span(),
             _ => None,
         }
     }
@@ -249,8 +258,35 @@ pub struct Target {
     pub path: Vec<(PathStep, Span)>,
     /// Whether a subscript mentions `end`.
     pub uses_end: bool,
+    /// For `x(k) = ...` with one real-scalar subscript: its fast form.
+    pub fast_index: Option<Code>,
     /// Where.
     pub span: Span,
+}
+
+/// `x(k) = v` where `k` and `v` have scalar fast forms.
+#[derive(Debug)]
+pub struct FastStore {
+    /// The variable `x`.
+    pub slot: Slot,
+    /// The subscript.
+    pub index: Code,
+    /// The value.
+    pub value: Code,
+}
+
+/// Wrap a node in its scalar fast form when it has one worth having.
+pub fn with_fast_lane(node: Node) -> Node {
+    if !worth_wrapping(&node) {
+        return node;
+    }
+    match scalar_form(&node).and_then(Code::new) {
+        Some(fast) => Node::Scalar {
+            fast,
+            slow: Box::new(node),
+        },
+        None => node,
+    }
 }
 
 /// An executable statement.
@@ -270,6 +306,8 @@ pub enum Op {
     },
     /// `target = value`.
     Assign {
+        /// `x(k) = v` with both in the scalar fast lane.
+        fast: Option<Box<FastStore>>,
         /// Target.
         target: Target,
         /// Value.
@@ -469,7 +507,7 @@ impl<'a> Compiler<'a> {
                     _ => None,
                 };
                 Op::Expr {
-                    node: self.expr(expr)?,
+                    node: self.root(expr)?,
                     name,
                     print: *print,
                     span,
@@ -481,12 +519,25 @@ impl<'a> Compiler<'a> {
                 value,
                 print,
             } => {
-                let value_node = self.expr(value)?;
+                let value_node = self.root(value)?;
                 if targets.len() == 1 && !bracketed {
                     let target = self
                         .target(&targets[0])?
                         .ok_or_else(|| misplaced("`~` can only be used in [ ] = ...", span))?;
+                    let fast = match (&target.fast_index, &target.store) {
+                        (Some(index), Store::Slot(slot)) => scalar_form(&value_node)
+                            .and_then(Code::new)
+                            .map(|value| {
+                                Box::new(FastStore {
+                                    slot: *slot,
+                                    index: index.clone(),
+                                    value,
+                                })
+                            }),
+                        _ => None,
+                    };
                     Op::Assign {
+                        fast,
                         target,
                         value: value_node,
                         print: *print,
@@ -509,7 +560,7 @@ impl<'a> Compiler<'a> {
             Stmt::If { arms, otherwise } => Op::If {
                 arms: arms
                     .iter()
-                    .map(|(c, b)| Ok((self.expr(c)?, self.stmts(b)?)))
+                    .map(|(c, b)| Ok((self.root(c)?, self.stmts(b)?)))
                     .collect::<EvalResult<_>>()?,
                 otherwise: match otherwise {
                     Some(b) => self.stmts(b)?,
@@ -523,7 +574,7 @@ impl<'a> Compiler<'a> {
                 span,
             },
             Stmt::While { cond, body } => Op::While {
-                cond: self.expr(cond)?,
+                cond: self.root(cond)?,
                 body: self.stmts(body)?,
             },
             Stmt::Switch {
@@ -600,6 +651,7 @@ impl<'a> Compiler<'a> {
             name: Rc::from(var.node.as_str()),
             path: Vec::new(),
             uses_end: false,
+            fast_index: None,
             span: var.span,
         }
     }
@@ -627,6 +679,11 @@ impl<'a> Compiler<'a> {
             };
             t.path.push((compiled, step.span));
         }
+        if let [(PathStep::Paren(args), _)] = t.path.as_slice() {
+            if args.len() == 1 && !t.uses_end && matches!(t.store, Store::Slot(_)) {
+                t.fast_index = scalar_form(&args[0]).and_then(Code::new);
+            }
+        }
         Ok(Some(t))
     }
 
@@ -638,7 +695,7 @@ impl<'a> Compiler<'a> {
         for (position, a) in args.iter().enumerate() {
             uses_end |= mentions_end(a);
             self.end_ctx.push(Some((position, count)));
-            let n = self.expr(a);
+            let n = self.root(a);
             self.end_ctx.pop();
             out.push(n?);
         }
@@ -647,9 +704,15 @@ impl<'a> Compiler<'a> {
 
     fn call_args(&mut self, args: &[SExpr]) -> EvalResult<Vec<Node>> {
         self.end_ctx.push(None);
-        let r = args.iter().map(|a| self.expr(a)).collect();
+        let r = args.iter().map(|a| self.root(a)).collect();
         self.end_ctx.pop();
         r
+    }
+
+    /// Compile an expression that is evaluated on its own (a statement's
+    /// value, a condition, an argument), with its scalar fast lane.
+    pub fn root(&mut self, e: &SExpr) -> EvalResult<Node> {
+        self.expr(e).map(with_fast_lane)
     }
 
     /// Compile an expression.

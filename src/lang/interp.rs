@@ -21,6 +21,7 @@ use super::error::{type_error, ErrorKind, EvalError, EvalResult};
 use super::function::{Callee, FuncValue};
 use super::index::{self, Sub};
 use super::ops;
+use super::scalar;
 use super::value::{CellArray, Struct, Value};
 
 /// Set by the Ctrl-C handler; checked at every loop iteration and call.
@@ -293,11 +294,22 @@ impl Interp {
                 }
             }
             Op::Assign {
+                fast,
                 target,
                 value,
                 print,
                 span,
             } => {
+                if let Some(f) = fast {
+                    if let (Some(v), Some(k)) = (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index)) {
+                        if store_element(frame, f.slot, k, v) {
+                            if *print {
+                                self.show_target(frame, target);
+                            }
+                            return Ok(Flow::Normal);
+                        }
+                    }
+                }
                 if is_empty_literal(value) && !target.path.is_empty() {
                     self.delete(frame, target).map_err(|e| e.at(*span))?;
                 } else {
@@ -489,9 +501,18 @@ impl Interp {
                 .to_f64("range end")
                 .map_err(|e| e.at(span))?;
             let n = range_count(a, s, b);
+            let last = range_last(a, s, b, n);
             for k in 0..n {
                 check_interrupt()?;
-                self.assign(frame, var, Value::Num(range_element(a, s, b, n, k)))?;
+                let v = Value::Num(if k <= n / 2 {
+                    a + k as f64 * s
+                } else {
+                    last - (n - 1 - k) as f64 * s
+                });
+                match &var.store {
+                    Store::Slot(slot) => frame[*slot] = Some(v),
+                    Store::Global(_) => self.assign(frame, var, v)?,
+                }
                 match self.exec_block(frame, body)? {
                     Flow::Break => break,
                     Flow::Return => return Ok(Flow::Return),
@@ -538,6 +559,10 @@ impl Interp {
     /// Evaluate to exactly one value.
     pub fn eval(&mut self, frame: &mut Frame, node: &Node) -> EvalResult<Value> {
         match node {
+            Node::Scalar { fast, slow } => match scalar::eval(frame, fast) {
+                Some(v) => Ok(Value::Num(v)),
+                None => self.eval(frame, slow),
+            },
             Node::Const(v) => Ok(v.clone()),
             Node::Var {
                 slot,
@@ -794,6 +819,7 @@ impl Interp {
     fn eval_single(&mut self, frame: &mut Frame, node: &Node) -> EvalResult<Value> {
         match node {
             Node::Const(_)
+            | Node::Scalar { .. }
             | Node::Var { .. }
             | Node::Binary { .. }
             | Node::VarIndex { .. }
@@ -1109,45 +1135,6 @@ impl Interp {
             }
             return Ok(());
         }
-        // Fast path: `x(k) = scalar` on a uniquely held real array.
-        if let (Store::Slot(s), [(PathStep::Paren(args), _)], Value::Num(x)) =
-            (&t.store, t.path.as_slice(), &v)
-        {
-            if let [arg] = args.as_slice() {
-                if !t.uses_end {
-                    let k = self.eval(frame, arg)?;
-                    if let Value::Num(kf) = k {
-                        if let Some(Value::Array(a)) = &mut frame[*s] {
-                            if let Some(arr) = Rc::get_mut(a) {
-                                if (1.0..9.0e15).contains(&kf)
-                                    && (kf as usize) as f64 == kf
-                                    && arr.class() == NumClass::Double
-                                    && !arr.is_complex()
-                                {
-                                    let i = kf as usize - 1;
-                                    if i < arr.len() {
-                                        arr.re_mut()[i] = *x;
-                                        return Ok(());
-                                    }
-                                    if i == arr.len()
-                                        && arr.rows() == 1
-                                        && arr.len() < index::MAX_ELEMENTS
-                                    {
-                                        arr.re_mut().push(*x);
-                                        let n = arr.len();
-                                        arr.set_shape(1, n);
-                                        return Ok(());
-                                    }
-                                }
-                            }
-                        }
-                    }
-                    let current = self.take_store(frame, &t.store);
-                    let new = assign_path(current, &[(Step::Subs(vec![k]), t.span)], v);
-                    return self.put_store(frame, &t.store, new);
-                }
-            }
-        }
         let current = self.take_store(frame, &t.store);
         // Evaluate the subscripts before changing anything; `end` sees
         // the value as it is before the assignment.
@@ -1191,16 +1178,6 @@ impl Interp {
         }
     }
 
-    fn put_store(
-        &mut self,
-        frame: &mut Frame,
-        store: &Store,
-        v: EvalResult<Value>,
-    ) -> EvalResult<()> {
-        let v = v?;
-        self.restore_store(frame, store, v);
-        Ok(())
-    }
 
     fn eval_path(
         &mut self,
@@ -1278,6 +1255,54 @@ impl Interp {
                 Err(e)
             }
         }
+    }
+}
+
+/// `x(k) = v` in place when `x` is unset, a real scalar, or a uniquely
+/// held real row or column and `k` is within it or one past a row's end.
+/// Returns false (changing nothing) when the general path must decide.
+fn store_element(frame: &mut Frame, slot: Slot, k: f64, v: f64) -> bool {
+    if !(k >= 1.0) || k > 9.0e15 || (k as usize) as f64 != k {
+        return false;
+    }
+    let i = k as usize - 1;
+    match &mut frame[slot] {
+        cell @ None if i == 0 => {
+            *cell = Some(Value::Num(v));
+            true
+        }
+        Some(Value::Num(old)) => match i {
+            0 => {
+                *old = v;
+                true
+            }
+            1 => {
+                let row = Array::row(vec![*old, v]);
+                frame[slot] = Some(Value::Array(Rc::new(row)));
+                true
+            }
+            _ => false,
+        },
+        Some(Value::Array(a)) => {
+            let Some(arr) = Rc::get_mut(a) else {
+                return false;
+            };
+            if arr.class() != NumClass::Double || arr.is_complex() {
+                return false;
+            }
+            if i < arr.len() {
+                arr.re_mut()[i] = v;
+                return true;
+            }
+            if i == arr.len() && arr.rows() == 1 && arr.len() < index::MAX_ELEMENTS {
+                arr.re_mut().push(v);
+                let n = arr.len();
+                arr.set_shape(1, n);
+                return true;
+            }
+            false
+        }
+        _ => false,
     }
 }
 
@@ -1583,15 +1608,20 @@ pub fn range_count(a: f64, s: f64, b: f64) -> usize {
     (q + tol).floor() as usize + 1
 }
 
-/// Element `k` of a range of `n` elements: computed from the nearer end,
-/// so that the last element is `b` exactly when it lands on it.
-pub fn range_element(a: f64, s: f64, b: f64, n: usize, k: usize) -> f64 {
-    let last = a + (n - 1) as f64 * s;
-    let last = if (last - b).abs() <= 3.0 * f64::EPSILON * a.abs().max(b.abs()) {
+/// The last element of a non-empty range: `b` itself when it lands on it.
+fn range_last(a: f64, s: f64, b: f64, n: usize) -> f64 {
+    let last = a + n.saturating_sub(1) as f64 * s;
+    if (last - b).abs() <= 3.0 * f64::EPSILON * a.abs().max(b.abs()) {
         b
     } else {
         last
-    };
+    }
+}
+
+/// Element `k` of a range of `n` elements: computed from the nearer end,
+/// so that the last element is `b` exactly when it lands on it.
+pub fn range_element(a: f64, s: f64, b: f64, n: usize, k: usize) -> f64 {
+    let last = range_last(a, s, b, n);
     if k <= n / 2 {
         a + k as f64 * s
     } else {

@@ -113,7 +113,7 @@ fn scalar_fast(op: BinOp, x: f64, y: f64) -> Option<Value> {
 }
 
 /// `x^y` for reals, exact for small integer exponents as MATLAB is.
-fn pow_real(x: f64, y: f64) -> f64 {
+pub fn pow_real(x: f64, y: f64) -> f64 {
     if y == 2.0 {
         x * x
     } else if y.fract() == 0.0 && y.abs() <= 64.0 {
