@@ -67,16 +67,18 @@ impl Highlighter for Completion {}
 impl Validator for Completion {}
 impl Helper for Completion {}
 
-/// Whether `src` is an unfinished block or bracket that more lines may complete.
+/// Whether `src` is an unfinished block or bracket that more lines may
+/// complete: the parser asks for an `end` at the end of the input, or an
+/// opening bracket was never closed (but not closed by the wrong one).
 fn incomplete(src: &str) -> bool {
     match syntax::parse_program(src) {
         Ok(_) => false,
         Err(e) => {
-            let at_end = e.span.start as usize >= src.trim_end().len();
-            (e.message.starts_with("expected `end` to close")
-                || e.message.starts_with("expected `") && e.message.contains("to close"))
-                && (at_end || e.message.contains("to close `"))
-                && !e.message.contains("found")
+            let unclosed_block = e.message.starts_with("expected `end` to close");
+            let unclosed_bracket = e.message.starts_with("expected `")
+                && e.message.contains("to close")
+                && !e.message.contains("found");
+            unclosed_block || unclosed_bracket
         }
     }
 }
