@@ -14,6 +14,8 @@
 //!   never leave `syntax`; precedence lives in one Pratt table.
 //! - [`diag`]: renders errors. Architecture invariant: the only place that
 //!   turns an error into terminal text.
+//! - [`numeric`]: algorithms over `f64` (eigenvalues so far). Architecture
+//!   invariant: knows nothing of the language.
 //! - [`lang`]: values, compiler, interpreter, builtins. Architecture
 //!   invariant: names are resolved to slots once, before running; nothing a
 //!   user types may panic — errors are values with spans.
@@ -23,5 +25,6 @@
 
 pub mod diag;
 pub mod lang;
+pub mod numeric;
 pub mod session;
 pub mod syntax;

@@ -272,7 +272,10 @@ fn scalar_fast_lane_keeps_matlab_semantics() {
     // Each expected value is MATLAB's (checked in Octave 7.3); the fast
     // lane must either agree or step aside.
     check("x = -8; y = x^(1/3)", "y =  1.0000 + 1.7321i\n");
-    check("Y = [1 2 3]; Z = Y; Y(1) = 5; disp(Z); disp(Y)", "   1   2   3\n   5   2   3\n");
+    check(
+        "Y = [1 2 3]; Z = Y; Y(1) = 5; disp(Z); disp(Y)",
+        "   1   2   3\n   5   2   3\n",
+    );
     check("c = 'abc'; c(2) = 65; disp(c)", "aAc\n");
     check("v = zeros(3, 1); v(2) = 4; disp(size(v))", "   3   1\n");
     check("v = zeros(2, 1); v(3) = 4; disp(size(v))", "   3   1\n");
@@ -281,8 +284,17 @@ fn scalar_fast_lane_keeps_matlab_semantics() {
     check("z = [1+2i 3]; w = z(1) * 2", "w =  2 + 4i\n");
     check("x = 1; x(2) = 5", "x =\n\n   1   5\n\n");
     check("clear Y; Y(1) = 3; Y(2) = Y(1) + 1; disp(Y)", "   3   4\n");
-    check_error("Y = [1 2 3]; i = 4; Y(i) + 1", "Index exceeds the number of array elements (3).");
-    check_error("Y = [1 2 3]; i = 0; Y(i) = 1", "Array indices must be positive integers or logical values.");
-    check_error("Y = [1 2 3]; i = 1.5; z = Y(i - 1) * 2", "Array indices must be positive integers or logical values.");
+    check_error(
+        "Y = [1 2 3]; i = 4; Y(i) + 1",
+        "Index exceeds the number of array elements (3).",
+    );
+    check_error(
+        "Y = [1 2 3]; i = 0; Y(i) = 1",
+        "Array indices must be positive integers or logical values.",
+    );
+    check_error(
+        "Y = [1 2 3]; i = 1.5; z = Y(i - 1) * 2",
+        "Array indices must be positive integers or logical values.",
+    );
     check_error("A = ones(2); A(5) = 1", "ambiguous dimension");
 }

@@ -18,6 +18,7 @@ mod elementary;
 mod graphics;
 mod io;
 mod linalg;
+mod polynomial;
 mod reduce;
 mod types;
 
@@ -138,6 +139,7 @@ fn table() -> &'static Table {
             elementary::BUILTINS,
             reduce::BUILTINS,
             linalg::BUILTINS,
+            polynomial::BUILTINS,
             io::BUILTINS,
             types::BUILTINS,
             graphics::BUILTINS,

@@ -525,15 +525,15 @@ impl<'a> Compiler<'a> {
                         .target(&targets[0])?
                         .ok_or_else(|| misplaced("`~` can only be used in [ ] = ...", span))?;
                     let fast = match (&target.fast_index, &target.store) {
-                        (Some(index), Store::Slot(slot)) => scalar_form(&value_node)
-                            .and_then(Code::new)
-                            .map(|value| {
+                        (Some(index), Store::Slot(slot)) => {
+                            scalar_form(&value_node).and_then(Code::new).map(|value| {
                                 Box::new(FastStore {
                                     slot: *slot,
                                     index: index.clone(),
                                     value,
                                 })
-                            }),
+                            })
+                        }
                         _ => None,
                     };
                     Op::Assign {

@@ -301,7 +301,9 @@ impl Interp {
                 span,
             } => {
                 if let Some(f) = fast {
-                    if let (Some(v), Some(k)) = (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index)) {
+                    if let (Some(v), Some(k)) =
+                        (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index))
+                    {
                         if store_element(frame, f.slot, k, v) {
                             if *print {
                                 self.show_target(frame, target);
@@ -1178,7 +1180,6 @@ impl Interp {
         }
     }
 
-
     fn eval_path(
         &mut self,
         frame: &mut Frame,
@@ -1262,7 +1263,7 @@ impl Interp {
 /// held real row or column and `k` is within it or one past a row's end.
 /// Returns false (changing nothing) when the general path must decide.
 fn store_element(frame: &mut Frame, slot: Slot, k: f64, v: f64) -> bool {
-    if !(k >= 1.0) || k > 9.0e15 || (k as usize) as f64 != k {
+    if k.is_nan() || !(1.0..=9.0e15).contains(&k) || (k as usize) as f64 != k {
         return false;
     }
     let i = k as usize - 1;

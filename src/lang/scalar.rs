@@ -11,9 +11,9 @@
 //! superinstruction), which is what makes the seeds' Euler loops fast.
 //! It must not change any result the general path would give.
 
+use super::array::NumClass;
 use super::compile::{Node, Slot};
 use super::ops::pow_real;
-use super::array::NumClass;
 use super::value::Value;
 use crate::syntax::ast::{BinOp, UnOp};
 
@@ -101,7 +101,9 @@ pub fn scalar_form(node: &Node) -> Option<Scalar> {
             op: UnOp::Neg, arg, ..
         } => Some(Scalar::Neg(Box::new(scalar_form(arg)?))),
         Node::Unary {
-            op: UnOp::Plus, arg, ..
+            op: UnOp::Plus,
+            arg,
+            ..
         } => scalar_form(arg),
         Node::Binary { op, lhs, rhs, .. } => {
             let op = match op {
@@ -135,7 +137,11 @@ pub fn worth_wrapping(node: &Node) -> bool {
 enum Op {
     Const(f64),
     Slot(u32),
-    ElemOffset { array: u32, index: u32, offset: f64 },
+    ElemOffset {
+        array: u32,
+        index: u32,
+        offset: f64,
+    },
     /// Pops the index.
     Elem(u32),
     Neg,

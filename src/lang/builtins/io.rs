@@ -466,7 +466,11 @@ pub fn c_general(x: f64, prec: usize, alt: bool) -> String {
     }
     let p = if prec == 0 { 1 } else { prec };
     if x == 0.0 {
-        return "0".into();
+        return if x.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
     }
     let exp = x.abs().log10().floor() as i32;
     // Rounding can bump the exponent (9.99995 → 1.0000e+01).
@@ -586,7 +590,7 @@ fn format_num(x: f64, spec: &Spec) -> String {
 /// MATLAB's `sprintf`: apply `fmt`, recycling it until the arguments run out.
 pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
     let pieces = parse_format(fmt);
-    let items = flatten_args(args)?;
+    let mut items = flatten_args(args)?;
     let n_specs = pieces
         .iter()
         .filter(|p| matches!(p, Piece::Spec(_)))
@@ -606,6 +610,16 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
             match p {
                 Piece::Lit(s) => out.push_str(s),
                 Piece::Spec(spec) => {
+                    // A string meeting a numeric conversion is its character
+                    // codes, one element each (`sprintf('%d,', 'ab')` is
+                    // `97,98,`), as MATLAB does.
+                    if let (Some(Item::Text(t)), false) =
+                        (items.get(k), matches!(spec.conv, 's' | 'c'))
+                    {
+                        let codes: Vec<Item> =
+                            t.chars().map(|c| Item::Num(c as u32 as f64)).collect();
+                        items.splice(k..=k, codes);
+                    }
                     let Some(item) = items.get(k) else {
                         // Out of arguments: stop at the first unfilled spec,
                         // printing the literal text before it (MATLAB).
@@ -624,18 +638,6 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
                                     None => t.clone(),
                                 };
                                 out.push_str(&pad(t, spec));
-                            } else {
-                                // A string for a numeric spec: its characters
-                                // are printed as text, as MATLAB does.
-                                out.push_str(&pad(
-                                    t.clone(),
-                                    &Spec {
-                                        flags: spec.flags.clone(),
-                                        width: spec.width,
-                                        precision: None,
-                                        conv: 's',
-                                    },
-                                ));
                             }
                         }
                     }
