@@ -298,3 +298,18 @@ fn scalar_fast_lane_keeps_matlab_semantics() {
     );
     check_error("A = ones(2); A(5) = 1", "ambiguous dimension");
 }
+
+#[test]
+fn seed_function_3_and_the_three_cases_loop_match_octave() {
+    // "Function 3" of the first seed exactly as printed (its off-by-one
+    // update order included), and the loop building X1..X3 one element at a
+    // time. Expected numbers printed by Octave 7.3 for the same code.
+    let function_3 = "clear;\nm = 1;\nk = 1;\ntimef = 60;\nn = 1000;\nts = timef/n;\nv = zeros(1, n+1);\nx = zeros(1, n+1);\nt = zeros(1, n+1);\na = zeros(1, n+1);\nv(1) = 0;\nx(1) = 1;\nt(1) = 0;\nfor i = 1:n\nt(i+1) = t(i) + ts;\na(i+1) = -k*x(i)/m;\nx(i+1) = x(i) + v(i+1)*ts;\nv(i+1) = v(i) + a(i)*ts;\nend\nplot(t, x, 'r')\nxlabel('time')\nylabel('position')\nprintf('%.15g %.15g %.15g\\n', x(end), v(end), t(end))\n";
+    check(function_3, "1 -59.9400000000008 60.0000000000008\n");
+    let cases = "F = 36; K = 12; m = 4;\nX1=[]; X2=[]; X3=[]; T=[];\nfor t = 0:0.01:10;\nx1 = 0.3240*exp(-5.54*t) -3.3240*exp(-0.54*t)+3;\nx2=-(3+5.1963*t)*exp(-1.7321*t)+3;\nx3=-3*exp(-t)*(cos(sqrt(2)*t)+1/sqrt(2)*sin(sqrt(2)*t))+3;\nX1=[X1 x1];\nX2=[X2 x2];\nX3=[X3 x3];\nT=[T t];\nend\nprintf('%.15g %.15g %.15g %d\\n', X1(end), X2(end), X3(end), numel(T))\n";
+    check(cases, "2.98498688494676 2.99999834934729 2.99990437012495 1001\n");
+    // The two-mass right-hand side with an ignored first parameter; by hand
+    // for y = [1 0 0 0] and unit masses and springs: dy = [0; -2; 0; 1].
+    let masses = "y = masses(0, [1 0 0 0], 1, 1, 1, 1, 1)\nfunction dy=masses(~,y,m1,m2,k1,k2,k3)\ndy=zeros(4,1);\ndy(1)=y(2);\ndy(2)=(-(k1+k2)*y(1) + k2*y(3))/m1;\ndy(3)=y(4);\ndy(4)=(k2*y(1) - (k2+k3)*y(3))/m2;\n";
+    check(masses, "y =\n\n   0\n  -2\n   0\n   1\n\n");
+}
