@@ -6,15 +6,18 @@
 
 pub mod args;
 pub mod array;
+mod assign;
 pub mod builtins;
 pub mod compile;
 pub mod concat;
 pub mod display;
 pub mod error;
+mod eval;
 pub mod function;
 pub mod index;
 pub mod interp;
 pub mod ops;
+pub mod range;
 pub mod scalar;
 pub mod value;
 

@@ -497,9 +497,7 @@ impl<'a> Compiler<'a> {
     fn stmt(&mut self, s: &SStmt) -> EvalResult<Op> {
         let span = s.span;
         Ok(match &s.node {
-            Stmt::Expr { expr, .. }
-                if matches!(&expr.node, Expr::Ident(n) if (n == "clear" || n == "clearvars") && self.scope.get(n).is_none()) =>
-            {
+            Stmt::Expr { expr, .. } if matches!(&expr.node, Expr::Ident(n) if (n == "clear" || n == "clearvars") && self.scope.get(n).is_none()) => {
                 Op::Clear { slots: None }
             }
             Stmt::Expr { expr, print } => {

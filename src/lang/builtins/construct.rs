@@ -404,12 +404,12 @@ fn colon(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     } else {
         (1.0, f64_arg(args, 1, "colon")?)
     };
-    let n = super::super::interp::range_count(a, s, b);
+    let n = super::super::range::range_count(a, s, b);
     if n > super::super::index::MAX_ELEMENTS {
         return Err(invalid("colon: range too large"));
     }
     let data = (0..n)
-        .map(|k| super::super::interp::range_element(a, s, b, n, k))
+        .map(|k| super::super::range::range_element(a, s, b, n, k))
         .collect();
     let _ = NumClass::Double;
     Ok(Value::row(data).into())
