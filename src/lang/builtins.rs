@@ -15,6 +15,7 @@ use super::value::Value;
 
 mod construct;
 mod elementary;
+mod functional;
 mod graphics;
 mod io;
 mod linalg;
@@ -142,6 +143,7 @@ fn table() -> &'static Table {
             polynomial::BUILTINS,
             io::BUILTINS,
             types::BUILTINS,
+            functional::BUILTINS,
             graphics::BUILTINS,
         ] {
             entries.extend_from_slice(family);
