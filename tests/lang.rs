@@ -307,9 +307,63 @@ fn seed_function_3_and_the_three_cases_loop_match_octave() {
     let function_3 = "clear;\nm = 1;\nk = 1;\ntimef = 60;\nn = 1000;\nts = timef/n;\nv = zeros(1, n+1);\nx = zeros(1, n+1);\nt = zeros(1, n+1);\na = zeros(1, n+1);\nv(1) = 0;\nx(1) = 1;\nt(1) = 0;\nfor i = 1:n\nt(i+1) = t(i) + ts;\na(i+1) = -k*x(i)/m;\nx(i+1) = x(i) + v(i+1)*ts;\nv(i+1) = v(i) + a(i)*ts;\nend\nplot(t, x, 'r')\nxlabel('time')\nylabel('position')\nprintf('%.15g %.15g %.15g\\n', x(end), v(end), t(end))\n";
     check(function_3, "1 -59.9400000000008 60.0000000000008\n");
     let cases = "F = 36; K = 12; m = 4;\nX1=[]; X2=[]; X3=[]; T=[];\nfor t = 0:0.01:10;\nx1 = 0.3240*exp(-5.54*t) -3.3240*exp(-0.54*t)+3;\nx2=-(3+5.1963*t)*exp(-1.7321*t)+3;\nx3=-3*exp(-t)*(cos(sqrt(2)*t)+1/sqrt(2)*sin(sqrt(2)*t))+3;\nX1=[X1 x1];\nX2=[X2 x2];\nX3=[X3 x3];\nT=[T t];\nend\nprintf('%.15g %.15g %.15g %d\\n', X1(end), X2(end), X3(end), numel(T))\n";
-    check(cases, "2.98498688494676 2.99999834934729 2.99990437012495 1001\n");
+    check(
+        cases,
+        "2.98498688494676 2.99999834934729 2.99990437012495 1001\n",
+    );
     // The two-mass right-hand side with an ignored first parameter; by hand
     // for y = [1 0 0 0] and unit masses and springs: dy = [0; -2; 0; 1].
     let masses = "y = masses(0, [1 0 0 0], 1, 1, 1, 1, 1)\nfunction dy=masses(~,y,m1,m2,k1,k2,k3)\ndy=zeros(4,1);\ndy(1)=y(2);\ndy(2)=(-(k1+k2)*y(1) + k2*y(3))/m1;\ndy(3)=y(4);\ndy(4)=(k2*y(1) - (k2+k3)*y(3))/m2;\n";
     check(masses, "y =\n\n   0\n  -2\n   0\n   1\n\n");
+}
+
+#[test]
+fn failed_assignments_leave_the_variable_unchanged() {
+    // MATLAB semantics (and Octave's): an assignment that errors changes nothing.
+    check(
+        "s.a = 1; try; s.b(0) = 1; catch; end; disp(isfield(s, 'b'))",
+        "0\n",
+    );
+    check(
+        "A = [1 2 3]; try; A(1:2) = [1 2 3]; catch; end; disp(A)",
+        "   1   2   3\n",
+    );
+    check("x = 5; try; x(0) = 1; catch; end; disp(x)", "5\n");
+    check(
+        "c = {1, 2}; try; c{0} = 3; catch; end; disp(numel(c))",
+        "2\n",
+    );
+    check(
+        "A = ones(2); try; A(7) = 1; catch; end; disp(A)",
+        "   1   1\n   1   1\n",
+    );
+    check(
+        "s.a.b = 1; try; s.a.b(1.5) = 2; catch; end; disp(s.a.b)",
+        "1\n",
+    );
+}
+
+#[test]
+fn assignment_copies_on_write() {
+    check(
+        "s = struct('a', 1); t = s; t.a = 2; disp(s.a); disp(t.a)",
+        "1\n2\n",
+    );
+    check(
+        "A = zeros(2); B = A; B(1, 1) = 5; disp(A(1, 1)); disp(B(1, 1))",
+        "0\n5\n",
+    );
+    check(
+        "c = {1, 2}; d = c; d{1} = 9; disp(c{1}); disp(d{1})",
+        "1\n9\n",
+    );
+    check(
+        "A = zeros(1, 3); for k = 1:3; A(1, k) = k^2; end; disp(A)",
+        "   1   4   9\n",
+    );
+    check("c = {}; for k = 1:3; c{k} = k; end; disp(numel(c))", "3\n");
+    check(
+        "s.v = []; for k = 1:3; s.v(k) = k; end; disp(s.v)",
+        "   1   2   3\n",
+    );
 }

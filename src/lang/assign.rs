@@ -32,22 +32,36 @@ impl Interp {
             }
             return Ok(());
         }
-        let current = self.take_store(frame, &t.store);
+        let mut current = self.take_store(frame, &t.store);
         // Evaluate the subscripts before changing anything; `end` sees
         // the value as it is before the assignment.
-        let steps = match self.eval_path(frame, t, current.as_ref()) {
-            Ok(s) => s,
-            Err(e) => {
-                if let Some(c) = current {
-                    self.restore_store(frame, &t.store, c);
-                }
-                return Err(e);
-            }
+        let result = match self.eval_path(frame, t, current.as_ref()) {
+            Ok(steps) => assign_in(&mut current, &steps, v),
+            Err(e) => Err(e),
         };
-        let new = assign_path(current.clone(), &steps, v);
-        match new {
-            Ok(val) => {
-                self.restore_store(frame, &t.store, val);
+        if let Some(c) = current {
+            self.restore_store(frame, &t.store, c);
+        }
+        result
+    }
+
+    /// Rewrite the variable `t` names through its path by building a new
+    /// value (used for deletion, which is rare): subscripts are evaluated
+    /// first, and when `write` fails the old value is put back untouched.
+    fn update(
+        &mut self,
+        frame: &mut Frame,
+        t: &Target,
+        write: impl FnOnce(Option<Value>, &[(Step, Span)]) -> EvalResult<Value>,
+    ) -> EvalResult<()> {
+        let current = self.take_store(frame, &t.store);
+        let result = match self.eval_path(frame, t, current.as_ref()) {
+            Ok(steps) => write(current.clone(), &steps),
+            Err(e) => Err(e),
+        };
+        match result {
+            Ok(v) => {
+                self.restore_store(frame, &t.store, v);
                 Ok(())
             }
             Err(e) => {
@@ -128,29 +142,7 @@ impl Interp {
     }
 
     pub(super) fn delete(&mut self, frame: &mut Frame, t: &Target) -> EvalResult<()> {
-        let current = self.take_store(frame, &t.store);
-        let steps = match self.eval_path(frame, t, current.as_ref()) {
-            Ok(s) => s,
-            Err(e) => {
-                if let Some(c) = current {
-                    self.restore_store(frame, &t.store, c);
-                }
-                return Err(e);
-            }
-        };
-        let result = delete_path(current.clone(), &steps);
-        match result {
-            Ok(v) => {
-                self.restore_store(frame, &t.store, v);
-                Ok(())
-            }
-            Err(e) => {
-                if let Some(c) = current {
-                    self.restore_store(frame, &t.store, c);
-                }
-                Err(e)
-            }
-        }
+        self.update(frame, t, |current, steps| delete_path(current, steps))
     }
 }
 
@@ -200,6 +192,100 @@ pub(super) fn store_element(frame: &mut Frame, slot: Slot, k: f64, v: f64) -> bo
         }
         _ => false,
     }
+}
+
+/// `current(path) = v` in place: an array or cell held once is changed
+/// without copying, so `A(i, j) = v` in a loop costs O(1). The contract
+/// every branch keeps: on error, `current` is left as it was (the index
+/// functions validate everything before they write).
+fn assign_in(current: &mut Option<Value>, steps: &[(Step, Span)], v: Value) -> EvalResult<()> {
+    let Some(((step, span), rest)) = steps.split_first() else {
+        *current = Some(v);
+        return Ok(());
+    };
+    match step {
+        Step::Field(name) => {
+            let before_empty = match current {
+                Some(Value::Struct(_)) => None,
+                None => Some(None),
+                Some(Value::Array(a)) if a.is_empty() => Some(current.take()),
+                Some(other) => {
+                    return Err(type_error(format!(
+                        "Unable to perform assignment because dot indexing is not supported for variables of type '{}'.",
+                        other.class_name()
+                    ))
+                    .at(*span))
+                }
+            };
+            if before_empty.is_some() {
+                *current = Some(Value::Struct(Rc::new(Struct::new())));
+            }
+            let Some(Value::Struct(rc)) = current else {
+                return Err(type_error("internal error: struct expected").at(*span));
+            };
+            let s = Rc::make_mut(rc);
+            let mut field = s.remove_for_update(name);
+            let result = assign_in(&mut field, rest, v);
+            match field {
+                Some(f) => s.set(name, f),
+                None => {
+                    s.remove(name);
+                }
+            }
+            if result.is_err() {
+                if let Some(original) = before_empty {
+                    *current = original;
+                }
+            }
+            result
+        }
+        Step::Subs(args) if rest.is_empty() => {
+            let subs = to_subs(args, *span)?;
+            match (current.as_mut(), &v) {
+                (Some(Value::Array(rc)), rhs) if rhs.is_numeric_like() => {
+                    let rhs = rhs.to_array().map_err(|e| e.at(*span))?;
+                    index::assign_array(Rc::make_mut(rc), &subs, &rhs).map_err(|e| e.at(*span))?;
+                    if rc.len() == 1 {
+                        // Keep 1×1 results unboxed, as every constructor does.
+                        let a = (**rc).clone();
+                        *current = Some(Value::from_array(a));
+                    }
+                    Ok(())
+                }
+                (Some(Value::Cell(rc)), Value::Cell(rhs)) => {
+                    index::assign_cell(Rc::make_mut(rc), &subs, &rhs.data).map_err(|e| e.at(*span))
+                }
+                _ => {
+                    let new = assign_subs(current.clone(), &subs, v).map_err(|e| e.at(*span))?;
+                    *current = Some(new);
+                    Ok(())
+                }
+            }
+        }
+        Step::Brace(args) if rest.is_empty() => match current {
+            Some(Value::Cell(rc)) => {
+                let subs = to_subs(args, *span)?;
+                index::assign_cell(Rc::make_mut(rc), &subs, &[v]).map_err(|e| e.at(*span))
+            }
+            _ => {
+                let new = assign_path(current.clone(), steps, v)?;
+                *current = Some(new);
+                Ok(())
+            }
+        },
+        _ => {
+            let new = assign_path(current.clone(), steps, v)?;
+            *current = Some(new);
+            Ok(())
+        }
+    }
+}
+
+fn to_subs(args: &[Value], span: Span) -> EvalResult<Vec<Sub>> {
+    args.iter()
+        .map(index::to_sub)
+        .collect::<EvalResult<Vec<_>>>()
+        .map_err(|e| e.at(span))
 }
 
 /// An evaluated assignment step.

@@ -119,6 +119,18 @@ impl Sub {
     }
 }
 
+/// A linear subscript must stay below `n` elements.
+fn check_linear(s: &Sub, n: usize) -> EvalResult<()> {
+    match s.max(n) {
+        Some(m) if m >= n => Err(ErrorKind::IndexOutOfBounds {
+            index: m + 1,
+            bound: n,
+        }
+        .into()),
+        _ => Ok(()),
+    }
+}
+
 /// Which elements a read selects, and the shape of the result.
 fn select(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, Vec<usize>)> {
     let (rows, cols) = shape;
@@ -126,15 +138,7 @@ fn select(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, Vec<
     match subs {
         [] => Ok((rows, cols, (0..n).collect())),
         [s] => {
-            if let Some(m) = s.max(n) {
-                if m >= n {
-                    return Err(ErrorKind::IndexOutOfBounds {
-                        index: m + 1,
-                        bound: n,
-                    }
-                    .into());
-                }
-            }
+            check_linear(s, n)?;
             let at = s.positions(n).into_owned();
             let len = at.len();
             let (r, c) = match s {
@@ -453,15 +457,7 @@ pub fn delete(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, 
     };
     match subs {
         [s] => {
-            if let Some(m) = s.max(n) {
-                if m >= n {
-                    return Err(ErrorKind::IndexOutOfBounds {
-                        index: m + 1,
-                        bound: n,
-                    }
-                    .into());
-                }
-            }
+            check_linear(s, n)?;
             let keep = keep_of(&s.positions(n), n);
             let len = keep.len();
             let shape = if matches!(s, Sub::All) {

@@ -15,7 +15,7 @@ use crate::syntax::Span;
 
 use super::assign::store_element;
 use super::builtins::{self};
-use super::compile::{is_empty_literal, Compiler, Node, Op, Scope, Slot, Store, Target};
+use super::compile::{is_empty_literal, Compiler, Node, Op, PathStep, Scope, Slot, Store, Target};
 use super::display::{self, Format};
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::function::Callee;
@@ -312,7 +312,9 @@ impl Interp {
                         }
                     }
                 }
-                if is_empty_literal(value) && !target.path.is_empty() {
+                if is_empty_literal(value)
+                    && matches!(target.path.last(), Some((PathStep::Paren(_), _)))
+                {
                     self.delete(frame, target).map_err(|e| e.at(*span))?;
                 } else {
                     let v = self.eval(frame, value)?;
