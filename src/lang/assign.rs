@@ -142,7 +142,7 @@ impl Interp {
     }
 
     pub(super) fn delete(&mut self, frame: &mut Frame, t: &Target) -> EvalResult<()> {
-        self.update(frame, t, |current, steps| delete_path(current, steps))
+        self.update(frame, t, delete_path)
     }
 }
 
