@@ -367,3 +367,12 @@ fn assignment_copies_on_write() {
         "   1   2   3\n",
     );
 }
+
+#[test]
+fn huge_sizes_are_refused_not_attempted() {
+    check_error("A = 1; A(1e15, 1e15) = 1", "exceeds the limit");
+    check_error("x = repmat(ones(1000), 1000, 1000);", "exceeds the limit");
+    check_error("x = ones(1, 1e12);", "exceeds the limit");
+    check_error("x = linspace(0, 1, 1e12);", "too many points");
+    check_error("c = cell(1e6, 1e6);", "exceeds the limit");
+}

@@ -326,6 +326,9 @@ fn plan_write(
                     .into());
                 }
             }
+            // Before any position is computed: `A(1e15, 1e15) = 1` must be
+            // refused, not overflow.
+            check_size((dims[0], dims[1]))?;
             let r = subs[0].positions(dims[0]);
             let c = subs[1].positions(dims[1]);
             let mut at = Vec::with_capacity(r.len() * c.len());
@@ -339,7 +342,8 @@ fn plan_write(
     }
 }
 
-fn check_size(shape: (usize, usize)) -> EvalResult<()> {
+/// Refuse shapes with more than `MAX_ELEMENTS` elements.
+pub fn check_size(shape: (usize, usize)) -> EvalResult<()> {
     let n = shape.0.saturating_mul(shape.1);
     if n > MAX_ELEMENTS {
         return Err(ErrorKind::TooLarge {

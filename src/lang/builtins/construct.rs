@@ -282,6 +282,8 @@ fn eps(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 
 fn repmat(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let (m, n) = dims_args(&args[1..], "repmat")?;
+    let (r, c) = args[0].size();
+    super::super::index::check_size((r.saturating_mul(m), c.saturating_mul(n)))?;
     match &args[0] {
         Value::Cell(c) => {
             let (r, k) = (c.rows, c.cols);
