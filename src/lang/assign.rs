@@ -240,7 +240,7 @@ fn assign_in(current: &mut Option<Value>, steps: &[(Step, Span)], v: Value) -> E
             result
         }
         Step::Subs(args) if rest.is_empty() => {
-            let subs = to_subs(args, *span)?;
+            let subs = index::to_subs(args, *span)?;
             match (current.as_mut(), &v) {
                 (Some(Value::Array(rc)), rhs) if rhs.is_numeric_like() => {
                     let rhs = rhs.to_array().map_err(|e| e.at(*span))?;
@@ -264,7 +264,7 @@ fn assign_in(current: &mut Option<Value>, steps: &[(Step, Span)], v: Value) -> E
         }
         Step::Brace(args) if rest.is_empty() => match current {
             Some(Value::Cell(rc)) => {
-                let subs = to_subs(args, *span)?;
+                let subs = index::to_subs(args, *span)?;
                 index::assign_cell(Rc::make_mut(rc), &subs, &[v]).map_err(|e| e.at(*span))
             }
             _ => {
@@ -281,12 +281,6 @@ fn assign_in(current: &mut Option<Value>, steps: &[(Step, Span)], v: Value) -> E
     }
 }
 
-fn to_subs(args: &[Value], span: Span) -> EvalResult<Vec<Sub>> {
-    args.iter()
-        .map(index::to_sub)
-        .collect::<EvalResult<Vec<_>>>()
-        .map_err(|e| e.at(span))
-}
 
 /// An evaluated assignment step.
 enum Step {
@@ -320,11 +314,7 @@ fn assign_path(current: Option<Value>, steps: &[(Step, Span)], v: Value) -> Eval
             Ok(Value::Struct(s))
         }
         Step::Subs(args) => {
-            let subs = args
-                .iter()
-                .map(index::to_sub)
-                .collect::<EvalResult<Vec<_>>>()
-                .map_err(|e| e.at(*span))?;
+            let subs = index::to_subs(args, *span)?;
             if rest.is_empty() {
                 return assign_subs(current, &subs, v).map_err(|e| e.at(*span));
             }
@@ -350,11 +340,7 @@ fn assign_path(current: Option<Value>, steps: &[(Step, Span)], v: Value) -> Eval
             }
         }
         Step::Brace(args) => {
-            let subs = args
-                .iter()
-                .map(index::to_sub)
-                .collect::<EvalResult<Vec<_>>>()
-                .map_err(|e| e.at(*span))?;
+            let subs = index::to_subs(args, *span)?;
             let mut cell = match current {
                 Some(Value::Cell(c)) => c,
                 None => Rc::new(CellArray::default()),
@@ -440,11 +426,7 @@ fn delete_path(current: Option<Value>, steps: &[(Step, Span)]) -> EvalResult<Val
         .ok_or_else(|| type_error("Cannot delete elements of an undefined variable.").at(*span))?;
     match step {
         Step::Subs(args) if rest.is_empty() => {
-            let subs = args
-                .iter()
-                .map(index::to_sub)
-                .collect::<EvalResult<Vec<_>>>()
-                .map_err(|e| e.at(*span))?;
+            let subs = index::to_subs(args, *span)?;
             let (r, c, keep) = index::delete(cur.size(), &subs).map_err(|e| e.at(*span))?;
             match &cur {
                 Value::Cell(cell) => Ok(Value::Cell(Rc::new(CellArray {

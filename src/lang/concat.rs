@@ -110,45 +110,13 @@ pub fn horzcat(parts: &[Array]) -> EvalResult<Array> {
     Ok(out.with_class(class))
 }
 
-/// `[a; b; ...]`.
+/// `[a; b; ...]`: the transpose of the side-by-side transposes.
 pub fn vertcat(parts: &[Array]) -> EvalResult<Array> {
-    let kept: Vec<&Array> = parts
-        .iter()
-        .filter(|a| !(a.rows() == 0 && a.cols() == 0))
-        .collect();
-    let class = result_class(&parts.iter().collect::<Vec<_>>());
-    let Some(first) = kept.first() else {
-        return Ok(Array::empty().with_class(class));
-    };
-    if kept.len() == 1 {
-        return Ok((*first).clone().with_class(class));
+    if let [single] = parts {
+        return Ok(single.clone());
     }
-    let cols = first.cols();
-    if kept.iter().any(|a| a.cols() != cols) {
-        return Err(ErrorKind::ConcatMismatch.into());
-    }
-    let rows: usize = kept.iter().map(|a| a.rows()).sum();
-    let complex = kept.iter().any(|a| a.is_complex());
-    let mut re = Vec::with_capacity(rows * cols);
-    let mut im = Vec::with_capacity(if complex { rows * cols } else { 0 });
-    for c in 0..cols {
-        for a in &kept {
-            let r = a.rows();
-            re.extend_from_slice(&a.re()[c * r..(c + 1) * r]);
-            if complex {
-                match a.im() {
-                    Some(v) => im.extend_from_slice(&v[c * r..(c + 1) * r]),
-                    None => im.extend(std::iter::repeat_n(0.0, r)),
-                }
-            }
-        }
-    }
-    let out = if complex {
-        Array::complex(rows, cols, re, im)
-    } else {
-        Array::new(rows, cols, re)
-    };
-    Ok(out.with_class(class))
+    let turned: Vec<Array> = parts.iter().map(|a| a.transpose(false)).collect();
+    Ok(horzcat(&turned)?.transpose(false))
 }
 
 fn concat_cells(rows: Vec<Vec<Value>>) -> EvalResult<Value> {

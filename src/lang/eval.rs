@@ -206,11 +206,7 @@ impl Interp {
                 .first()
                 .ok_or_else(|| EvalError::from(ErrorKind::NoValue { name: f.text() }).at(span));
         }
-        let subs = args
-            .iter()
-            .map(index::to_sub)
-            .collect::<EvalResult<Vec<_>>>()
-            .map_err(|e| e.at(span))?;
+        let subs = index::to_subs(&args, span)?;
         index::index(&base, &subs).map_err(|e| e.at(span))
     }
 
@@ -275,11 +271,7 @@ impl Interp {
             } => {
                 let b = self.eval(frame, base)?;
                 let argv = self.eval_subscripts(frame, &b, args, *uses_end)?;
-                let subs = argv
-                    .iter()
-                    .map(index::to_sub)
-                    .collect::<EvalResult<Vec<_>>>()
-                    .map_err(|e| e.at(*span))?;
+                let subs = index::to_subs(&argv, *span)?;
                 let vals = index::cell_index(&b, &subs).map_err(|e| e.at(*span))?;
                 Ok(match vals.len() {
                     0 => Outputs::None,

@@ -87,6 +87,14 @@ pub fn to_sub(v: &Value) -> EvalResult<Sub> {
     }
 }
 
+/// Turn several subscript values into positions, the error at `span`.
+pub fn to_subs(args: &[Value], span: crate::syntax::Span) -> EvalResult<Vec<Sub>> {
+    args.iter()
+        .map(to_sub)
+        .collect::<EvalResult<Vec<_>>>()
+        .map_err(|e| e.at(span))
+}
+
 #[inline]
 fn position(x: f64) -> EvalResult<usize> {
     if (1.0..=9.007_199_254_740_992e15).contains(&x) && (x as u64) as f64 == x {

@@ -15,70 +15,17 @@ use super::super::interp::Ctx;
 use super::super::value::{CellArray, Struct, Value};
 use super::{pure, Builtin, Outputs, VARIADIC};
 
+#[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
-    pure(
-        "zeros",
-        0,
-        VARIADIC,
-        "zeros(n), zeros(r, c): an array of zeros",
-        zeros,
-    ),
-    pure(
-        "ones",
-        0,
-        VARIADIC,
-        "ones(n), ones(r, c): an array of ones",
-        ones,
-    ),
-    pure(
-        "eye",
-        0,
-        VARIADIC,
-        "eye(n), eye(r, c): the identity matrix",
-        eye,
-    ),
-    pure(
-        "linspace",
-        2,
-        3,
-        "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)",
-        linspace,
-    ),
-    pure(
-        "rand",
-        0,
-        VARIADIC,
-        "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng",
-        rand,
-    ),
-    pure(
-        "randn",
-        0,
-        VARIADIC,
-        "randn(n), randn(r, c): standard normal random numbers; seed with rng",
-        randn,
-    ),
-    pure(
-        "rng",
-        0,
-        2,
-        "rng(seed): seed the random number generator",
-        rng,
-    ),
-    pure(
-        "repmat",
-        2,
-        3,
-        "repmat(A, m, n): tile A m-by-n times",
-        repmat,
-    ),
-    pure(
-        "reshape",
-        2,
-        VARIADIC,
-        "reshape(A, r, c): the same elements in another shape (column-major)",
-        reshape,
-    ),
+    pure("zeros", 0, VARIADIC, "zeros(n), zeros(r, c): an array of zeros", zeros),
+    pure("ones", 0, VARIADIC, "ones(n), ones(r, c): an array of ones", ones),
+    pure("eye", 0, VARIADIC, "eye(n), eye(r, c): the identity matrix", eye),
+    pure("linspace", 2, 3, "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)", linspace),
+    pure("rand", 0, VARIADIC, "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng", rand),
+    pure("randn", 0, VARIADIC, "randn(n), randn(r, c): standard normal random numbers; seed with rng", randn),
+    pure("rng", 0, 2, "rng(seed): seed the random number generator", rng),
+    pure("repmat", 2, 3, "repmat(A, m, n): tile A m-by-n times", repmat),
+    pure("reshape", 2, VARIADIC, "reshape(A, r, c): the same elements in another shape (column-major)", reshape),
     pure("pi", 0, 0, "pi: 3.14159...", |_, _, _| {
         Ok(Value::Num(std::f64::consts::PI).into())
     }),
@@ -94,41 +41,11 @@ pub const BUILTINS: &[Builtin] = &[
     pure("nan", 0, VARIADIC, "nan: not a number", |_, a, _| {
         filled(a, f64::NAN, "nan")
     }),
-    pure(
-        "eps",
-        0,
-        1,
-        "eps: 2^-52, the spacing of doubles at 1; eps(x): the spacing at x",
-        eps,
-    ),
-    pure(
-        "realmax",
-        0,
-        0,
-        "realmax: the largest finite double",
-        |_, _, _| Ok(Value::Num(f64::MAX).into()),
-    ),
-    pure(
-        "realmin",
-        0,
-        0,
-        "realmin: the smallest positive normal double",
-        |_, _, _| Ok(Value::Num(f64::MIN_POSITIVE).into()),
-    ),
-    pure(
-        "intmax",
-        0,
-        1,
-        "intmax: the largest int32 value (2147483647)",
-        |_, _, _| Ok(Value::Num(2147483647.0).into()),
-    ),
-    pure(
-        "intmin",
-        0,
-        1,
-        "intmin: the smallest int32 value",
-        |_, _, _| Ok(Value::Num(-2147483648.0).into()),
-    ),
+    pure("eps", 0, 1, "eps: 2^-52, the spacing of doubles at 1; eps(x): the spacing at x", eps),
+    pure("realmax", 0, 0, "realmax: the largest finite double", |_, _, _| Ok(Value::Num(f64::MAX).into())),
+    pure("realmin", 0, 0, "realmin: the smallest positive normal double", |_, _, _| Ok(Value::Num(f64::MIN_POSITIVE).into())),
+    pure("intmax", 0, 1, "intmax: the largest int32 value (2147483647)", |_, _, _| Ok(Value::Num(2147483647.0).into())),
+    pure("intmin", 0, 1, "intmin: the smallest int32 value", |_, _, _| Ok(Value::Num(-2147483648.0).into())),
     pure("true", 0, VARIADIC, "true: logical 1", |_, a, _| {
         logical_filled(a, true)
     }),
@@ -141,27 +58,9 @@ pub const BUILTINS: &[Builtin] = &[
     pure("j", 0, 0, "j: the imaginary unit", |_, _, _| {
         Ok(Value::Complex(Complex64::new(0.0, 1.0)).into())
     }),
-    pure(
-        "cell",
-        0,
-        VARIADIC,
-        "cell(n), cell(r, c): a cell array of empty matrices",
-        cell,
-    ),
-    pure(
-        "struct",
-        0,
-        VARIADIC,
-        "struct('a', 1, 'b', 2): a struct with those fields",
-        make_struct,
-    ),
-    pure(
-        "colon",
-        2,
-        3,
-        "colon(a, b), colon(a, s, b): the range a:s:b",
-        colon,
-    ),
+    pure("cell", 0, VARIADIC, "cell(n), cell(r, c): a cell array of empty matrices", cell),
+    pure("struct", 0, VARIADIC, "struct('a', 1, 'b', 2): a struct with those fields", make_struct),
+    pure("colon", 2, 3, "colon(a, b), colon(a, s, b): the range a:s:b", colon),
 ];
 
 fn filled(args: &[Value], v: f64, name: &str) -> EvalResult<Outputs> {

@@ -13,42 +13,13 @@ use super::super::value::{CellArray, Value};
 use super::types::values_equal;
 use super::{higher, Builtin, Outputs, VARIADIC};
 
+#[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
-    higher(
-        "feval",
-        1,
-        VARIADIC,
-        "feval(f, args...): call a function handle or a function by name",
-        feval,
-    ),
-    higher(
-        "deal",
-        1,
-        VARIADIC,
-        "[a, b] = deal(x, y): copy inputs to outputs",
-        deal,
-    ),
-    higher(
-        "cellfun",
-        2,
-        VARIADIC,
-        "cellfun(f, c): apply f to each cell ('UniformOutput', false for a cell result)",
-        cellfun,
-    ),
-    higher(
-        "arrayfun",
-        2,
-        VARIADIC,
-        "arrayfun(f, A): apply f to each element ('UniformOutput', false for a cell result)",
-        arrayfun,
-    ),
-    higher(
-        "assert",
-        1,
-        3,
-        "assert(cond), assert(cond, message), assert(observed, expected, tol)",
-        assert,
-    ),
+    higher("feval", 1, VARIADIC, "feval(f, args...): call a function handle or a function by name", feval),
+    higher("deal", 1, VARIADIC, "[a, b] = deal(x, y): copy inputs to outputs", deal),
+    higher("cellfun", 2, VARIADIC, "cellfun(f, c): apply f to each cell ('UniformOutput', false for a cell result)", cellfun),
+    higher("arrayfun", 2, VARIADIC, "arrayfun(f, A): apply f to each element ('UniformOutput', false for a cell result)", arrayfun),
+    higher("assert", 1, 3, "assert(cond), assert(cond, message), assert(observed, expected, tol)", assert),
     higher(
         "nargin",
         0,
@@ -71,13 +42,7 @@ pub const BUILTINS: &[Builtin] = &[
                 .ok_or_else(|| invalid("'nargout' is only valid inside a function"))
         },
     ),
-    higher(
-        "exist",
-        1,
-        2,
-        "exist('name'): 1 for a variable, 2 for a function, 5 for a builtin, 0 if unknown",
-        exist,
-    ),
+    higher("exist", 1, 2, "exist('name'): 1 for a variable, 2 for a function, 5 for a builtin, 0 if unknown", exist),
     higher(
         "isvariable",
         1,

@@ -13,111 +13,28 @@ use super::super::printf::{c_general, format_text, special};
 use super::super::value::Value;
 use super::{pure, Builtin, Outputs, VARIADIC};
 
+#[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
     pure("disp", 1, 1, "disp(x): show x without its name", disp),
-    pure(
-        "display",
-        1,
-        1,
-        "display(x): show x as a statement without ';' would",
-        display_fn,
-    ),
-    pure(
-        "fprintf",
-        0,
-        VARIADIC,
-        "fprintf(format, args...): formatted output (fprintf(1, ...) too)",
-        fprintf,
-    ),
-    pure(
-        "printf",
-        0,
-        VARIADIC,
-        "printf(format, args...): formatted output",
-        fprintf,
-    ),
-    pure(
-        "sprintf",
-        1,
-        VARIADIC,
-        "sprintf(format, args...): formatted text",
-        sprintf,
-    ),
-    pure(
-        "num2str",
-        1,
-        2,
-        "num2str(x), num2str(x, digits), num2str(x, format): number as text",
-        num2str,
-    ),
-    pure(
-        "mat2str",
-        1,
-        2,
-        "mat2str(A), mat2str(A, digits): text that evaluates to A",
-        mat2str,
-    ),
-    pure(
-        "error",
-        1,
-        VARIADIC,
-        "error(message), error(id, format, args...): raise an error",
-        error,
-    ),
-    pure(
-        "warning",
-        0,
-        VARIADIC,
-        "warning(message), warning off, warning on: print a warning",
-        warning,
-    ),
-    pure(
-        "format",
-        0,
-        1,
-        "format short | format long: digits shown",
-        format,
-    ),
+    pure("display", 1, 1, "display(x): show x as a statement without ';' would", display_fn),
+    pure("fprintf", 0, VARIADIC, "fprintf(format, args...): formatted output (fprintf(1, ...) too)", fprintf),
+    pure("printf", 0, VARIADIC, "printf(format, args...): formatted output", fprintf),
+    pure("sprintf", 1, VARIADIC, "sprintf(format, args...): formatted text", sprintf),
+    pure("num2str", 1, 2, "num2str(x), num2str(x, digits), num2str(x, format): number as text", num2str),
+    pure("mat2str", 1, 2, "mat2str(A), mat2str(A, digits): text that evaluates to A", mat2str),
+    pure("error", 1, VARIADIC, "error(message), error(id, format, args...): raise an error", error),
+    pure("warning", 0, VARIADIC, "warning(message), warning off, warning on: print a warning", warning),
+    pure("format", 0, 1, "format short | format long: digits shown", format),
     pure("tic", 0, 0, "tic: start a stopwatch", tic),
     pure("toc", 0, 1, "toc: seconds since tic", toc),
-    pure(
-        "clc",
-        0,
-        0,
-        "clc: clear the screen (does nothing in scripts)",
-        |_, _, _| Ok(Outputs::None),
-    ),
+    pure("clc", 0, 0, "clc: clear the screen (does nothing in scripts)", |_, _, _| Ok(Outputs::None)),
     pure("beep", 0, 0, "beep: does nothing", |_, _, _| {
         Ok(Outputs::None)
     }),
-    pure(
-        "more",
-        0,
-        1,
-        "more off: does nothing (no pager)",
-        |_, _, _| Ok(Outputs::None),
-    ),
-    pure(
-        "pause",
-        0,
-        1,
-        "pause(t): does nothing in odelab (scripts never wait)",
-        |_, _, _| Ok(Outputs::None),
-    ),
-    pure(
-        "help",
-        0,
-        1,
-        "help NAME: show the help of a builtin; help: list them",
-        help,
-    ),
-    pure(
-        "drawnow",
-        0,
-        VARIADIC,
-        "drawnow: does nothing",
-        |_, _, _| Ok(Outputs::None),
-    ),
+    pure("more", 0, 1, "more off: does nothing (no pager)", |_, _, _| Ok(Outputs::None)),
+    pure("pause", 0, 1, "pause(t): does nothing in odelab (scripts never wait)", |_, _, _| Ok(Outputs::None)),
+    pure("help", 0, 1, "help NAME: show the help of a builtin; help: list them", help),
+    pure("drawnow", 0, VARIADIC, "drawnow: does nothing", |_, _, _| Ok(Outputs::None)),
 ];
 
 fn disp(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {

@@ -11,14 +11,9 @@ use super::super::interp::Ctx;
 use super::super::value::{CellArray, Struct, Value};
 use super::{pure, Builtin, Outputs, VARIADIC};
 
+#[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
-    pure(
-        "size",
-        1,
-        2,
-        "size(A): [rows cols]; size(A, d): size along d; [r, c] = size(A)",
-        size,
-    ),
+    pure("size", 1, 2, "size(A): [rows cols]; size(A, d): size along d; [r, c] = size(A)", size),
     pure(
         "length",
         1,
@@ -32,27 +27,9 @@ pub const BUILTINS: &[Builtin] = &[
     pure("numel", 1, 1, "numel(A): number of elements", |_, a, _| {
         Ok(Value::Num(a[0].numel() as f64).into())
     }),
-    pure(
-        "ndims",
-        1,
-        1,
-        "ndims(A): number of dimensions (2)",
-        |_, _, _| Ok(Value::Num(2.0).into()),
-    ),
-    pure(
-        "isempty",
-        1,
-        1,
-        "isempty(A): true when A has no elements",
-        |_, a, _| Ok(Value::Bool(a[0].numel() == 0).into()),
-    ),
-    pure(
-        "isscalar",
-        1,
-        1,
-        "isscalar(A): true when A is 1-by-1",
-        |_, a, _| Ok(Value::Bool(a[0].size() == (1, 1)).into()),
-    ),
+    pure("ndims", 1, 1, "ndims(A): number of dimensions (2)", |_, _, _| Ok(Value::Num(2.0).into())),
+    pure("isempty", 1, 1, "isempty(A): true when A has no elements", |_, a, _| Ok(Value::Bool(a[0].numel() == 0).into())),
+    pure("isscalar", 1, 1, "isscalar(A): true when A is 1-by-1", |_, a, _| Ok(Value::Bool(a[0].size() == (1, 1)).into())),
     pure(
         "isvector",
         1,
@@ -63,27 +40,9 @@ pub const BUILTINS: &[Builtin] = &[
             Ok(Value::Bool((r == 1 || c == 1) && r * c >= 1).into())
         },
     ),
-    pure(
-        "ismatrix",
-        1,
-        1,
-        "ismatrix(A): true for 2-D arrays",
-        |_, _, _| Ok(Value::Bool(true).into()),
-    ),
-    pure(
-        "isrow",
-        1,
-        1,
-        "isrow(A): true when A is 1-by-n",
-        |_, a, _| Ok(Value::Bool(a[0].size().0 == 1).into()),
-    ),
-    pure(
-        "iscolumn",
-        1,
-        1,
-        "iscolumn(A): true when A is n-by-1",
-        |_, a, _| Ok(Value::Bool(a[0].size().1 == 1).into()),
-    ),
+    pure("ismatrix", 1, 1, "ismatrix(A): true for 2-D arrays", |_, _, _| Ok(Value::Bool(true).into())),
+    pure("isrow", 1, 1, "isrow(A): true when A is 1-by-n", |_, a, _| Ok(Value::Bool(a[0].size().0 == 1).into())),
+    pure("iscolumn", 1, 1, "iscolumn(A): true when A is n-by-1", |_, a, _| Ok(Value::Bool(a[0].size().1 == 1).into())),
     pure(
         "isreal",
         1,
@@ -98,119 +57,29 @@ pub const BUILTINS: &[Builtin] = &[
             .into())
         },
     ),
-    pure(
-        "isnumeric",
-        1,
-        1,
-        "isnumeric(A): true for double arrays",
-        |_, a, _| Ok(Value::Bool(a[0].class_name() == "double").into()),
-    ),
-    pure(
-        "ischar",
-        1,
-        1,
-        "ischar(A): true for char arrays",
-        |_, a, _| Ok(Value::Bool(a[0].is_string()).into()),
-    ),
-    pure(
-        "iscell",
-        1,
-        1,
-        "iscell(A): true for cell arrays",
-        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Cell(_))).into()),
-    ),
-    pure(
-        "isstruct",
-        1,
-        1,
-        "isstruct(A): true for structs",
-        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Struct(_))).into()),
-    ),
-    pure(
-        "islogical",
-        1,
-        1,
-        "islogical(A): true for logical arrays",
-        |_, a, _| Ok(Value::Bool(a[0].class_name() == "logical").into()),
-    ),
-    pure(
-        "is_function_handle",
-        1,
-        1,
-        "is_function_handle(f): true for function handles",
-        |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Func(_))).into()),
-    ),
+    pure("isnumeric", 1, 1, "isnumeric(A): true for double arrays", |_, a, _| Ok(Value::Bool(a[0].class_name() == "double").into())),
+    pure("ischar", 1, 1, "ischar(A): true for char arrays", |_, a, _| Ok(Value::Bool(a[0].is_string()).into())),
+    pure("iscell", 1, 1, "iscell(A): true for cell arrays", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Cell(_))).into())),
+    pure("isstruct", 1, 1, "isstruct(A): true for structs", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Struct(_))).into())),
+    pure("islogical", 1, 1, "islogical(A): true for logical arrays", |_, a, _| Ok(Value::Bool(a[0].class_name() == "logical").into())),
+    pure("is_function_handle", 1, 1, "is_function_handle(f): true for function handles", |_, a, _| Ok(Value::Bool(matches!(a[0], Value::Func(_))).into())),
     pure("isnan", 1, 1, "isnan(A): true where A is NaN", |_, a, _| {
         predicate(&a[0], |re, im| re.is_nan() || im.is_nan())
     }),
-    pure(
-        "isinf",
-        1,
-        1,
-        "isinf(A): true where A is infinite",
-        |_, a, _| predicate(&a[0], |re, im| re.is_infinite() || im.is_infinite()),
-    ),
-    pure(
-        "isfinite",
-        1,
-        1,
-        "isfinite(A): true where A is finite",
-        |_, a, _| predicate(&a[0], |re, im| re.is_finite() && im.is_finite()),
-    ),
-    pure(
-        "class",
-        1,
-        1,
-        "class(A): the class name ('double', 'char', ...)",
-        |_, a, _| Ok(Value::str(a[0].class_name()).into()),
-    ),
-    pure(
-        "isa",
-        2,
-        2,
-        "isa(A, 'class'): whether A is of that class ('numeric', 'float' too)",
-        isa,
-    ),
+    pure("isinf", 1, 1, "isinf(A): true where A is infinite", |_, a, _| predicate(&a[0], |re, im| re.is_infinite() || im.is_infinite())),
+    pure("isfinite", 1, 1, "isfinite(A): true where A is finite", |_, a, _| predicate(&a[0], |re, im| re.is_finite() && im.is_finite())),
+    pure("class", 1, 1, "class(A): the class name ('double', 'char', ...)", |_, a, _| Ok(Value::str(a[0].class_name()).into())),
+    pure("isa", 2, 2, "isa(A, 'class'): whether A is of that class ('numeric', 'float' too)", isa),
     pure("logical", 1, 1, "logical(A): convert to logical", logical),
     pure("double", 1, 1, "double(A): convert to double", |_, a, _| {
         let arr = a[0].to_array()?.into_owned().with_class(NumClass::Double);
         Ok(Value::from_array(arr).into())
     }),
-    pure(
-        "char",
-        1,
-        VARIADIC,
-        "char(A): convert numbers to characters",
-        char_fn,
-    ),
-    pure(
-        "isfield",
-        2,
-        2,
-        "isfield(s, 'name'): whether struct s has that field",
-        isfield,
-    ),
-    pure(
-        "fieldnames",
-        1,
-        1,
-        "fieldnames(s): the field names as a cell column",
-        fieldnames,
-    ),
-    pure(
-        "rmfield",
-        2,
-        2,
-        "rmfield(s, 'name'): s without that field",
-        rmfield,
-    ),
-    pure(
-        "isequal",
-        2,
-        VARIADIC,
-        "isequal(A, B, ...): whether all are equal in size and value",
-        isequal,
-    ),
+    pure("char", 1, VARIADIC, "char(A): convert numbers to characters", char_fn),
+    pure("isfield", 2, 2, "isfield(s, 'name'): whether struct s has that field", isfield),
+    pure("fieldnames", 1, 1, "fieldnames(s): the field names as a cell column", fieldnames),
+    pure("rmfield", 2, 2, "rmfield(s, 'name'): s without that field", rmfield),
+    pure("isequal", 2, VARIADIC, "isequal(A, B, ...): whether all are equal in size and value", isequal),
     pure(
         "strcmp",
         2,
@@ -249,13 +118,7 @@ pub const BUILTINS: &[Builtin] = &[
     pure("lower", 1, 1, "lower(s): lower-case", |_, a, _| {
         Ok(Value::str(&a[0].to_str("lower")?.to_lowercase()).into())
     }),
-    pure(
-        "strtrim",
-        1,
-        1,
-        "strtrim(s): without leading and trailing white space",
-        |_, a, _| Ok(Value::str(a[0].to_str("strtrim")?.trim()).into()),
-    ),
+    pure("strtrim", 1, 1, "strtrim(s): without leading and trailing white space", |_, a, _| Ok(Value::str(a[0].to_str("strtrim")?.trim()).into())),
     pure(
         "strcat",
         1,
@@ -269,13 +132,7 @@ pub const BUILTINS: &[Builtin] = &[
             Ok(Value::str(&s).into())
         },
     ),
-    pure(
-        "num2cell",
-        1,
-        1,
-        "num2cell(A): a cell array with one element of A per cell",
-        num2cell,
-    ),
+    pure("num2cell", 1, 1, "num2cell(A): a cell array with one element of A per cell", num2cell),
     pure(
         "func2str",
         1,
