@@ -281,7 +281,6 @@ fn assign_in(current: &mut Option<Value>, steps: &[(Step, Span)], v: Value) -> E
     }
 }
 
-
 /// An evaluated assignment step.
 enum Step {
     Subs(Vec<Value>),
