@@ -376,3 +376,17 @@ fn huge_sizes_are_refused_not_attempted() {
     check_error("x = linspace(0, 1, 1e12);", "too many points");
     check_error("c = cell(1e6, 1e6);", "exceeds the limit");
 }
+
+#[test]
+fn ranges_end_where_octave_ends_them() {
+    // Octave 7.3 output for the same code: the last element is clipped to
+    // the limit when rounding overshoots, and integral when base and step are.
+    check(
+        "n=1/1e-5; x=2:n; printf('%.17g %.17g %d\\n', n, x(end), numel(x)); y=0:0.1:1; printf('%.17g\\n', y(end)); z = 0:0.1:0.3; printf('%.17g ', z); printf('\\n'); w=1:0.2:2; printf('%.17g ', w); printf('\\n')",
+        "99999.999999999985 100000 99999\n1\n0 0.10000000000000001 0.20000000000000001 0.29999999999999999 \n1 1.2 1.3999999999999999 1.6000000000000001 1.8 2 \n",
+    );
+    // The Euler loop with h = 1e-5 indexes Y(i) for every i of 2:1/h.
+    check("h = 1e-5; n = 1/h; Y(1) = 6; for i = 2:n; Y(i) = Y(i-1); end; disp(numel(Y))", "100000\n");
+    check("disp(10:-3:1)", "   10    7    4    1\n");
+    check("disp(numel(1:0))", "0\n");
+}

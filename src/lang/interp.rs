@@ -508,11 +508,7 @@ impl Interp {
             let last = range_last(a, s, b, n);
             for k in 0..n {
                 check_interrupt()?;
-                let v = Value::Num(if k <= n / 2 {
-                    a + k as f64 * s
-                } else {
-                    last - (n - 1 - k) as f64 * s
-                });
+                let v = Value::Num(if k + 1 == n { last } else { a + k as f64 * s });
                 match &var.store {
                     Store::Slot(slot) => frame[*slot] = Some(v),
                     Store::Global(_) => self.assign(frame, var, v)?,

@@ -24,24 +24,31 @@ pub fn range_count(a: f64, s: f64, b: f64) -> usize {
     (q + tol).floor() as usize + 1
 }
 
-/// The last element of a non-empty range: `b` itself when it lands on it.
+/// The last element of a non-empty range, as Octave computes it
+/// (`Range.cc`): `a + (n-1)*s`, clipped to `b` when rounding carried it
+/// past `b` (so `0:0.1:0.3` ends at 0.3), and rounded when `a` and `s` are
+/// integers (so `2:1/1e-5` ends at 100000, not 99999.999999999985).
 pub(super) fn range_last(a: f64, s: f64, b: f64, n: usize) -> f64 {
-    let last = a + n.saturating_sub(1) as f64 * s;
-    if (last - b).abs() <= 3.0 * f64::EPSILON * a.abs().max(b.abs()) {
-        b
-    } else {
-        last
+    if n <= 1 {
+        return a;
     }
+    let mut last = a + (n - 1) as f64 * s;
+    if (s > 0.0 && last >= b) || (s < 0.0 && last <= b) {
+        last = b;
+    }
+    if a.round() == a && s.round() == s {
+        last = last.round();
+    }
+    last
 }
 
-/// Element `k` of a range of `n` elements: computed from the nearer end,
-/// so that the last element is `b` exactly when it lands on it.
+/// Element `k` of a range of `n` elements: `a + k*s`, and the last one
+/// from `range_last`.
 pub fn range_element(a: f64, s: f64, b: f64, n: usize, k: usize) -> f64 {
-    let last = range_last(a, s, b, n);
-    if k <= n / 2 {
-        a + k as f64 * s
+    if k + 1 == n {
+        range_last(a, s, b, n)
     } else {
-        last - (n - 1 - k) as f64 * s
+        a + k as f64 * s
     }
 }
 

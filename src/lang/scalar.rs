@@ -11,6 +11,8 @@
 //! superinstruction), which is what makes the seeds' Euler loops fast.
 //! It must not change any result the general path would give.
 
+use std::rc::Rc;
+
 use super::array::NumClass;
 use super::compile::{Node, Slot};
 use super::ops::pow_real;
@@ -132,43 +134,39 @@ pub fn worth_wrapping(node: &Node) -> bool {
     )
 }
 
-/// One instruction of the flattened (postfix) form.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Op {
-    Const(f64),
-    Slot(u32),
-    ElemOffset {
-        array: u32,
-        index: u32,
-        offset: f64,
-    },
-    /// Pops the index.
-    Elem(u32),
-    Neg,
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Pow,
-}
+/// A compiled evaluator: reads the frame, answers `None` to step aside.
+type Eval = Rc<dyn Fn(&[Option<Value>]) -> Option<f64>>;
 
-/// Deepest operand stack the flattened form may need.
-const STACK: usize = 8;
+/// Deepest tree compiled (the closures recurse once per level).
+const MAX_DEPTH: usize = 64;
 
-/// A scalar expression flattened into postfix code for a loop with a small
-/// fixed stack (no recursion, no allocation).
-#[derive(Debug, Clone, PartialEq)]
+/// A scalar expression compiled into nested closures, one per node, each
+/// specialised to its operator: no dispatch on node kinds at run time and
+/// no allocation (closure compilation, as in Feeley and Lapalme's
+/// "Using closures for code generation", 1987).
+#[derive(Clone)]
 pub struct Code {
     tree: Scalar,
-    ops: Vec<Op>,
+    run: Eval,
+}
+
+impl std::fmt::Debug for Code {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.tree.fmt(f)
+    }
+}
+
+impl PartialEq for Code {
+    fn eq(&self, other: &Self) -> bool {
+        self.tree == other.tree
+    }
 }
 
 impl Code {
-    /// Flatten a tree; `None` when it needs a deeper stack than `STACK`.
+    /// Compile a tree; `None` when it is deeper than `MAX_DEPTH`.
     pub fn new(tree: Scalar) -> Option<Code> {
-        let mut ops = Vec::new();
-        let depth = flatten(&tree, &mut ops)?;
-        (depth <= STACK).then_some(Code { tree, ops })
+        let run = compile(&tree, 0)?;
+        Some(Code { tree, run })
     }
 
     /// The tree it came from.
@@ -177,66 +175,68 @@ impl Code {
     }
 }
 
-/// Emit postfix code; returns the stack depth needed.
-fn flatten(e: &Scalar, ops: &mut Vec<Op>) -> Option<usize> {
-    let slot = |s: Slot| u32::try_from(s).ok();
+fn compile(e: &Scalar, depth: usize) -> Option<Eval> {
+    if depth > MAX_DEPTH {
+        return None;
+    }
     Some(match e {
         Scalar::Const(v) => {
-            ops.push(Op::Const(*v));
-            1
+            let v = *v;
+            Rc::new(move |_| Some(v))
         }
         Scalar::Slot(s) => {
-            ops.push(Op::Slot(slot(*s)?));
-            1
+            let s = *s;
+            Rc::new(move |f| slot_f64(f, s))
         }
         Scalar::ElemOffset {
             array,
             index,
             offset,
         } => {
-            ops.push(Op::ElemOffset {
-                array: slot(*array)?,
-                index: slot(*index)?,
-                offset: *offset,
-            });
-            1
+            let (array, index, offset) = (*array, *index, *offset);
+            Rc::new(move |f| element(f, array, slot_f64(f, index)? + offset))
         }
         Scalar::Elem { array, index } => {
-            let d = flatten(index, ops)?;
-            ops.push(Op::Elem(slot(*array)?));
-            d
+            let array = *array;
+            let index = compile(index, depth + 1)?;
+            Rc::new(move |f| element(f, array, index(f)?))
         }
         Scalar::Neg(a) => {
-            let d = flatten(a, ops)?;
-            ops.push(Op::Neg);
-            d
+            let a = compile(a, depth + 1)?;
+            Rc::new(move |f| Some(-a(f)?))
         }
         Scalar::Bin(op, a, b) => {
-            let da = flatten(a, ops)?;
-            let db = flatten(b, ops)?;
-            ops.push(match op {
-                ScalarOp::Add => Op::Add,
-                ScalarOp::Sub => Op::Sub,
-                ScalarOp::Mul => Op::Mul,
-                ScalarOp::Div => Op::Div,
-                ScalarOp::Pow => Op::Pow,
-            });
-            da.max(db + 1)
+            let a = compile(a, depth + 1)?;
+            let b = compile(b, depth + 1)?;
+            match op {
+                ScalarOp::Add => Rc::new(move |f| Some(a(f)? + b(f)?)),
+                ScalarOp::Sub => Rc::new(move |f| Some(a(f)? - b(f)?)),
+                ScalarOp::Mul => Rc::new(move |f| Some(a(f)? * b(f)?)),
+                ScalarOp::Div => Rc::new(move |f| Some(a(f)? / b(f)?)),
+                ScalarOp::Pow => Rc::new(move |f| {
+                    let (x, y) = (a(f)?, b(f)?);
+                    // A negative base to a fractional power is complex.
+                    if x < 0.0 && y.is_finite() && (y as i64) as f64 != y {
+                        return None;
+                    }
+                    Some(pow_real(x, y))
+                }),
+            }
         }
     })
 }
 
 #[inline(always)]
-fn slot_f64(frame: &[Option<Value>], slot: u32) -> Option<f64> {
-    match frame.get(slot as usize) {
+fn slot_f64(frame: &[Option<Value>], slot: Slot) -> Option<f64> {
+    match frame.get(slot) {
         Some(Some(Value::Num(v))) => Some(*v),
         _ => None,
     }
 }
 
 #[inline(always)]
-fn element(frame: &[Option<Value>], array: u32, k: f64) -> Option<f64> {
-    match frame.get(array as usize) {
+fn element(frame: &[Option<Value>], array: Slot, k: f64) -> Option<f64> {
+    match frame.get(array) {
         Some(Some(Value::Array(a))) => {
             // `as i64` is one instruction; `as usize` is not.
             let i = k as i64;
@@ -251,72 +251,7 @@ fn element(frame: &[Option<Value>], array: u32, k: f64) -> Option<f64> {
 }
 
 /// Evaluate, or `None` when the general path must decide.
+#[inline]
 pub fn eval(frame: &[Option<Value>], code: &Code) -> Option<f64> {
-    // One instruction (a variable, `Y(i-1)`) needs no stack.
-    if let [op] = code.ops.as_slice() {
-        return match *op {
-            Op::Const(v) => Some(v),
-            Op::Slot(s) => slot_f64(frame, s),
-            Op::ElemOffset {
-                array,
-                index,
-                offset,
-            } => element(frame, array, slot_f64(frame, index)? + offset),
-            _ => None,
-        };
-    }
-    let mut stack = [0.0f64; STACK];
-    let mut sp = 0usize;
-    for op in &code.ops {
-        match *op {
-            Op::Const(v) => {
-                *stack.get_mut(sp)? = v;
-                sp += 1;
-            }
-            Op::Slot(s) => {
-                *stack.get_mut(sp)? = slot_f64(frame, s)?;
-                sp += 1;
-            }
-            Op::ElemOffset {
-                array,
-                index,
-                offset,
-            } => {
-                let k = slot_f64(frame, index)? + offset;
-                *stack.get_mut(sp)? = element(frame, array, k)?;
-                sp += 1;
-            }
-            Op::Elem(array) => {
-                let top = stack.get_mut(sp.checked_sub(1)?)?;
-                *top = element(frame, array, *top)?;
-            }
-            Op::Neg => {
-                let top = stack.get_mut(sp.checked_sub(1)?)?;
-                *top = -*top;
-            }
-            _ => {
-                sp = sp.checked_sub(1)?;
-                let y = *stack.get(sp)?;
-                let x = stack.get_mut(sp.checked_sub(1)?)?;
-                *x = match *op {
-                    Op::Add => *x + y,
-                    Op::Sub => *x - y,
-                    Op::Mul => *x * y,
-                    Op::Div => *x / y,
-                    _ => {
-                        // A negative base to a fractional power is complex.
-                        if *x < 0.0 && y.is_finite() && (y as i64) as f64 != y {
-                            return None;
-                        }
-                        pow_real(*x, y)
-                    }
-                };
-            }
-        }
-    }
-    if sp == 1 {
-        Some(stack[0])
-    } else {
-        None
-    }
+    (code.run)(frame)
 }
