@@ -150,10 +150,12 @@ impl Interp {
 /// held real row or column and `k` is within it or one past a row's end.
 /// Returns false (changing nothing) when the general path must decide.
 pub(super) fn store_element(frame: &mut Frame, slot: Slot, k: f64, v: f64) -> bool {
-    if k.is_nan() || !(1.0..=9.0e15).contains(&k) || (k as usize) as f64 != k {
+    // `as i64` saturates (NaN gives 0), so one comparison checks the rest.
+    let whole = k as i64;
+    if whole < 1 || whole as f64 != k || whole > 9_000_000_000_000_000 {
         return false;
     }
-    let i = k as usize - 1;
+    let i = whole as usize - 1;
     match &mut frame[slot] {
         cell @ None if i == 0 => {
             *cell = Some(Value::Num(v));

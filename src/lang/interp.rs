@@ -254,6 +254,22 @@ impl Interp {
 
     pub(super) fn exec_block(&mut self, frame: &mut Frame, ops: &[Op]) -> EvalResult<Flow> {
         for op in ops {
+            // The scalar store `x(k) = v` is tried here, before entering the
+            // large `exec`, because scalar loops are made of little else.
+            if let Op::Assign {
+                fast: Some(f),
+                print: false,
+                ..
+            } = op
+            {
+                if let (Some(v), Some(k)) =
+                    (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index))
+                {
+                    if store_element(frame, f.slot, k, v) {
+                        continue;
+                    }
+                }
+            }
             match self.exec(frame, op)? {
                 Flow::Normal => {}
                 other => return Ok(other),
