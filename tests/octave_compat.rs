@@ -25,7 +25,10 @@ fn check(src: &str, expected: &str) {
 /// An error must happen, after `expected` was printed.
 fn check_fails(src: &str, expected: &str) {
     let (out, err) = eval_to_string(src);
-    assert!(err.is_some(), "expected an error for {src:?}, got output {out:?}");
+    assert!(
+        err.is_some(),
+        "expected an error for {src:?}, got output {out:?}"
+    );
     assert_eq!(out, expected, "output before the error of {src:?}");
 }
 
@@ -48,7 +51,11 @@ fn run_all(group: &str, cases: &[(&str, &str)], f: fn(&str, &str)) {
         }
     }
     for (k, msg) in failures.iter().enumerate() {
-        eprintln!("--- {group} failure {} of {}:\n{msg}\n", k + 1, failures.len());
+        eprintln!(
+            "--- {group} failure {} of {}:\n{msg}\n",
+            k + 1,
+            failures.len()
+        );
     }
     assert!(
         failures.is_empty(),
@@ -332,6 +339,8 @@ fn format_long() {
             (r#"format long; c = {pi}"#, "c =\n{\n  [1,1] = 3.141592653589793\n}\n\n"),
             (r#"format long; x = [pi 1e-5]"#, "x =\n\n   3.141592653589793e+00   1.000000000000000e-05\n\n"),
             (r#"format long; x = 2.5"#, "x = 2.500000000000000\n"),
+            (r#"format long; d = [10.5 20.25]"#, "d =\n\n   10.50000000000000   20.25000000000000\n\n"),
+            (r#"format long; x = [1; 100.5]"#, "x =\n\n   1.000000000000000e+00\n   1.005000000000000e+02\n\n"),
         ],
     );
 }
@@ -373,12 +382,21 @@ fn disp_of_each_kind() {
             (r#"x = 3; disp(x)"#, "3\n"),
             (r#"disp(['a' 'b'])"#, "ab\n"),
             (r#"disp({[1 2]})"#, "{\n  [1,1] =\n\n     1   2\n\n}\n"),
-            (r#"s.a = 1; s.b = [1 2]; disp(s)"#, "    a = 1\n    b =\n\n       1   2\n\n"),
+            (
+                r#"s.a = 1; s.b = [1 2]; disp(s)"#,
+                "    a = 1\n    b =\n\n       1   2\n\n",
+            ),
             (r#"disp(-[1;2])"#, "  -1\n  -2\n"),
             (r#"disp(sprintf('a\nb'))"#, "a\nb\n"),
-            (r#"disp({1, 'a'; 2, 'b'})"#, "{\n  [1,1] = 1\n  [2,1] = 2\n  [1,2] = a\n  [2,2] = b\n}\n"),
+            (
+                r#"disp({1, 'a'; 2, 'b'})"#,
+                "{\n  [1,1] = 1\n  [2,1] = 2\n  [1,2] = a\n  [2,2] = b\n}\n",
+            ),
             (r#"disp(1:5)"#, "   1   2   3   4   5\n"),
-            (r#"disp(pi*[1 10 100])"#, "     3.1416    31.4159   314.1593\n"),
+            (
+                r#"disp(pi*[1 10 100])"#,
+                "     3.1416    31.4159   314.1593\n",
+            ),
             (r#"disp([1 1e6])"#, "   1.0000e+00   1.0000e+06\n"),
             (r#"disp(['x = ' num2str(2)])"#, "x = 2\n"),
             (r#"disp(-0.5)"#, "-0.5000\n"),
@@ -418,7 +436,10 @@ fn fprintf_and_sprintf() {
             (r#"fprintf('%d %d\n', [1 2; 3 4])"#, "1 3\n2 4\n"),
             (r#"fprintf('%d\n', [1 2 3])"#, "1\n2\n3\n"),
             (r#"fprintf('%d, ', [1 2 3]); fprintf('\n')"#, "1, 2, 3, \n"),
-            (r#"fprintf('x = %d, y = %d\n', 1, 2, 3)"#, "x = 1, y = 2\nx = 3, y = "),
+            (
+                r#"fprintf('x = %d, y = %d\n', 1, 2, 3)"#,
+                "x = 1, y = 2\nx = 3, y = ",
+            ),
             (r#"fprintf('%d %s\n', 5, 'abc')"#, "5 abc\n"),
             (r#"fprintf('%d\n', 'a')"#, "97\n"),
             (r#"fprintf('%i\n', 1e10)"#, "10000000000\n"),
@@ -436,14 +457,20 @@ fn fprintf_and_sprintf() {
             (r#"fprintf('%e\n', 0)"#, "0.000000e+00\n"),
             (r#"fprintf('%g\n', 1e100)"#, "1e+100\n"),
             (r#"fprintf('%.10g\n', pi)"#, "3.141592654\n"),
-            (r#"fprintf(' %6.2f', [1.234 5.678]); fprintf('\n')"#, "   1.23   5.68\n"),
+            (
+                r#"fprintf(' %6.2f', [1.234 5.678]); fprintf('\n')"#,
+                "   1.23   5.68\n",
+            ),
             (r#"fprintf('Hello\n')"#, "Hello\n"),
             (r#"fprintf(1, 'to stdout %d\n', 3)"#, "to stdout 3\n"),
             (r#"s = sprintf('%d', 42)"#, "s = 42\n"),
             (r#"s = sprintf('%.3f', pi)"#, "s = 3.142\n"),
             (r#"s = sprintf('%d,', 1:5)"#, "s = 1,2,3,4,5,\n"),
             (r#"s = sprintf('%s-%s', 'a', 'b')"#, "s = a-b\n"),
-            (r#"x = sprintf('%5.2f', 3.14159); disp(['[' x ']'])"#, "[ 3.14]\n"),
+            (
+                r#"x = sprintf('%5.2f', 3.14159); disp(['[' x ']'])"#,
+                "[ 3.14]\n",
+            ),
             (r#"s = sprintf('%d\n', 1:3)"#, "s = 1\n2\n3\n\n"),
             (r#"length(sprintf('a\nb'))"#, "ans = 3\n"),
             (r#"sprintf('%g', 0.1+0.2)"#, "ans = 0.3\n"),
@@ -452,7 +479,10 @@ fn fprintf_and_sprintf() {
             (r#"printf('%d\n', 3)"#, "3\n"),
             (r#"fprintf('%s\n', "dq")"#, "dq\n"),
             (r#"fprintf("%d\n", 4)"#, "4\n"),
-            (r#"fprintf('%d %f\n', 1, 2.5, 3, 4.5)"#, "1 2.500000\n3 4.500000\n"),
+            (
+                r#"fprintf('%d %f\n', 1, 2.5, 3, 4.5)"#,
+                "1 2.500000\n3 4.500000\n",
+            ),
             (r#"fprintf('%s: %d\n', 'abc', 3)"#, "abc: 3\n"),
             (r#"fprintf('[%s]\n', num2str(1.5))"#, "[1.5]\n"),
             (r#"fprintf('%.2e\n', -12345)"#, "-1.23e+04\n"),
@@ -460,7 +490,10 @@ fn fprintf_and_sprintf() {
             (r#"fprintf('%E\n', 1.5)"#, "1.500000E+00\n"),
             (r#"fprintf('%d %d\n', 1, 2, 3, 4, 5)"#, "1 2\n3 4\n5 "),
             (r#"fprintf('%s\n', 'abc', 'de')"#, "abc\nde\n"),
-            (r#"fprintf('%6.2f %6.2f\n', [1 2; 3 4])"#, "  1.00   3.00\n  2.00   4.00\n"),
+            (
+                r#"fprintf('%6.2f %6.2f\n', [1 2; 3 4])"#,
+                "  1.00   3.00\n  2.00   4.00\n",
+            ),
             (r#"fprintf('%d\n', true)"#, "1\n"),
             (r#"fprintf('% d\n', 5)"#, " 5\n"),
             (r#"fprintf('%d\n', [])"#, "\n"),
@@ -484,8 +517,14 @@ fn fprintf_and_sprintf() {
             (r#"sprintf('%f', 1+2i)"#, "ans = 1.000000\n"),
             (r#"fprintf('%s%s\n', 'a', 'b')"#, "ab\n"),
             (r#"fprintf('%s\n', 'ab', 'cd')"#, "ab\ncd\n"),
-            (r#"fprintf('%d: %.2f\n', [1:3; [0.5 1.5 2.5]])"#, "1: 0.50\n2: 1.50\n3: 2.50\n"),
-            (r#"fprintf('%6.2f\n', pi*[1 10 100])"#, "  3.14\n 31.42\n314.16\n"),
+            (
+                r#"fprintf('%d: %.2f\n', [1:3; [0.5 1.5 2.5]])"#,
+                "1: 0.50\n2: 1.50\n3: 2.50\n",
+            ),
+            (
+                r#"fprintf('%6.2f\n', pi*[1 10 100])"#,
+                "  3.14\n 31.42\n314.16\n",
+            ),
             (r#"fprintf('%s\n', num2str([1 2 3]))"#, "1  2  3\n"),
             (r#"sprintf('%d', [])"#, "ans = \n"),
             (r#"x = sprintf('')"#, "x = \n"),
@@ -584,7 +623,10 @@ fn num2str_and_mat2str() {
             (r#"num2str(2.50)"#, "ans = 2.5\n"),
             (r#"num2str(1/3)"#, "ans = 0.33333\n"),
             (r#"num2str(12.3456, 4)"#, "ans = 12.35\n"),
-            (r#"mat2str([1 2; 3 4] > 2)"#, "ans = [false false;true true]\n"),
+            (
+                r#"mat2str([1 2; 3 4] > 2)"#,
+                "ans = [false false;true true]\n",
+            ),
             (r#"mat2str(-0.5)"#, "ans = -0.5\n"),
             (r#"mat2str([1e10 1])"#, "ans = [10000000000 1]\n"),
             (r#"mat2str(1e-5)"#, "ans = 1e-05\n"),
@@ -610,81 +652,216 @@ fn indexing_growth_and_deletion() {
             (r#"A = [1 2 3; 4 5 6]; A(end)"#, "ans = 6\n"),
             (r#"A = [1 2 3; 4 5 6]; A(end, 1)"#, "ans = 4\n"),
             (r#"A = [1 2 3; 4 5 6]; A(:, 2)"#, "ans =\n\n   2\n   5\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(1, :)"#, "ans =\n\n   1   2   3\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(:)'"#, "ans =\n\n   1   4   2   5   3   6\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(:)"#, "ans =\n\n   1\n   4\n   2\n   5\n   3\n   6\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(:, end)"#, "ans =\n\n   3\n   6\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A([1 2], [1 3])"#, "ans =\n\n   1   3\n   4   6\n\n"),
-            (r#"v = 10:10:50; v([true false true false true])"#, "ans =\n\n   10   30   50\n\n"),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(1, :)"#,
+                "ans =\n\n   1   2   3\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(:)'"#,
+                "ans =\n\n   1   4   2   5   3   6\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(:)"#,
+                "ans =\n\n   1\n   4\n   2\n   5\n   3\n   6\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(:, end)"#,
+                "ans =\n\n   3\n   6\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A([1 2], [1 3])"#,
+                "ans =\n\n   1   3\n   4   6\n\n",
+            ),
+            (
+                r#"v = 10:10:50; v([true false true false true])"#,
+                "ans =\n\n   10   30   50\n\n",
+            ),
             (r#"v = 10:10:50; v(v > 20)"#, "ans =\n\n   30   40   50\n\n"),
-            (r#"v = 10:10:50; v(end:-1:1)"#, "ans =\n\n   50   40   30   20   10\n\n"),
+            (
+                r#"v = 10:10:50; v(end:-1:1)"#,
+                "ans =\n\n   50   40   30   20   10\n\n",
+            ),
             (r#"v = 10:10:50; v(end-1)"#, "ans = 40\n"),
             (r#"v = 10:10:50; v([])"#, "ans = [](0x0)\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(A > 3)'"#, "ans =\n\n   4   5   6\n\n"),
-            (r#"A = [1 2; 3 4]; A(logical([1 0; 0 1]))"#, "ans =\n\n   1\n   4\n\n"),
-            (r#"v = 10:10:50; v(2) = []"#, "v =\n\n   10   30   40   50\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(2, :) = []"#, "A =\n\n   1   2   3\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(:, 1) = []"#, "A =\n\n   2   3\n   5   6\n\n"),
-            (r#"v = 1:3; v(7) = 1"#, "v =\n\n   1   2   3   0   0   0   1\n\n"),
-            (r#"A = [1 2; 3 4]; A(3, 4) = 1"#, "A =\n\n   1   2   0   0\n   3   4   0   0\n   0   0   0   1\n\n"),
-            (r#"A = [1 2; 3 4]; A(:, end+1) = [7; 8]"#, "A =\n\n   1   2   7\n   3   4   8\n\n"),
-            (r#"x = []; x(end+1) = 1; x(end+1) = 2"#, "x =\n\n   1   2\n\n"),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(A > 3)'"#,
+                "ans =\n\n   4   5   6\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(logical([1 0; 0 1]))"#,
+                "ans =\n\n   1\n   4\n\n",
+            ),
+            (
+                r#"v = 10:10:50; v(2) = []"#,
+                "v =\n\n   10   30   40   50\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(2, :) = []"#,
+                "A =\n\n   1   2   3\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(:, 1) = []"#,
+                "A =\n\n   2   3\n   5   6\n\n",
+            ),
+            (
+                r#"v = 1:3; v(7) = 1"#,
+                "v =\n\n   1   2   3   0   0   0   1\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(3, 4) = 1"#,
+                "A =\n\n   1   2   0   0\n   3   4   0   0\n   0   0   0   1\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(:, end+1) = [7; 8]"#,
+                "A =\n\n   1   2   7\n   3   4   8\n\n",
+            ),
+            (
+                r#"x = []; x(end+1) = 1; x(end+1) = 2"#,
+                "x =\n\n   1   2\n\n",
+            ),
             (r#"v = 1:5; v(:) = 0"#, "v =\n\n   0   0   0   0   0\n\n"),
-            (r#"A = [1 2; 3 4]; A(:, 1) = 0"#, "A =\n\n   0   2\n   0   4\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(2, :) = [9 9 9]"#, "A =\n\n   1   2   3\n   9   9   9\n\n"),
-            (r#"v = 1:5; v([1 3]) = [10 30]"#, "v =\n\n   10    2   30    4    5\n\n"),
+            (
+                r#"A = [1 2; 3 4]; A(:, 1) = 0"#,
+                "A =\n\n   0   2\n   0   4\n\n",
+            ),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(2, :) = [9 9 9]"#,
+                "A =\n\n   1   2   3\n   9   9   9\n\n",
+            ),
+            (
+                r#"v = 1:5; v([1 3]) = [10 30]"#,
+                "v =\n\n   10    2   30    4    5\n\n",
+            ),
             (r#"c = {1,'a',[1 2]}; c{3}"#, "ans =\n\n   1   2\n\n"),
             (r#"c = {1,'a',[1 2]}; c(2)"#, "ans =\n{\n  [1,1] = a\n}\n\n"),
             (r#"c = {1,'a',[1 2]}; c{end}"#, "ans =\n\n   1   2\n\n"),
             (r#"s = 'hello'; s(1)"#, "ans = h\n"),
             (r#"s = 'hello'; s(end:-1:1)"#, "ans = olleh\n"),
             (r#"s = 'hello'; s([1 1 1])"#, "ans = hhh\n"),
-            (r#"v = 1:5; v(logical([1 0 1 0 1])) = []"#, "v =\n\n   2   4\n\n"),
-            (r#"A = [1 2; 3 4]; A(:, [2 1])"#, "ans =\n\n   2   1\n   4   3\n\n"),
+            (
+                r#"v = 1:5; v(logical([1 0 1 0 1])) = []"#,
+                "v =\n\n   2   4\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(:, [2 1])"#,
+                "ans =\n\n   2   1\n   4   3\n\n",
+            ),
             (r#"A = [1 2; 3 4]; A(1, 1:end)"#, "ans =\n\n   1   2\n\n"),
             (r#"x = 5; x(1)"#, "ans = 5\n"),
-            (r#"A = zeros(2); A(:) = 1:4"#, "A =\n\n   1   3\n   2   4\n\n"),
-            (r#"v = 1:5; v(end+1:end+2) = [6 7]"#, "v =\n\n   1   2   3   4   5   6   7\n\n"),
-            (r#"B = [1 2; 3 4]; B(:, :)"#, "ans =\n\n   1   2\n   3   4\n\n"),
+            (
+                r#"A = zeros(2); A(:) = 1:4"#,
+                "A =\n\n   1   3\n   2   4\n\n",
+            ),
+            (
+                r#"v = 1:5; v(end+1:end+2) = [6 7]"#,
+                "v =\n\n   1   2   3   4   5   6   7\n\n",
+            ),
+            (
+                r#"B = [1 2; 3 4]; B(:, :)"#,
+                "ans =\n\n   1   2\n   3   4\n\n",
+            ),
             (r#"v = (1:5)'; v(2:3)"#, "ans =\n\n   2\n   3\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(find(A > 2))'"#, "ans =\n\n   4   5   3   6\n\n"),
-            (r#"[r, c] = find([0 1; 1 0])"#, "r =\n\n   2\n   1\n\nc =\n\n   1\n   2\n\n"),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(find(A > 2))'"#,
+                "ans =\n\n   4   5   3   6\n\n",
+            ),
+            (
+                r#"[r, c] = find([0 1; 1 0])"#,
+                "r =\n\n   2\n   1\n\nc =\n\n   1\n   2\n\n",
+            ),
             (r#"A = [1 2; 3 4]; A(2, :)"#, "ans =\n\n   3   4\n\n"),
             (r#"v = 1:5; v(end)"#, "ans = 5\n"),
             (r#"v = []; v(3) = 1"#, "v =\n\n   0   0   1\n\n"),
             (r#"v = 1:5; v([1 1 2])"#, "ans =\n\n   1   1   2\n\n"),
             (r#"A = [1 2; 3 4]; A([1 4])"#, "ans =\n\n   1   4\n\n"),
-            (r#"A = [1 2; 3 4]; A([1 2; 3 4])"#, "ans =\n\n   1   3\n   2   4\n\n"),
-            (r#"v = 1:5; v([1 2; 3 4])"#, "ans =\n\n   1   2\n   3   4\n\n"),
+            (
+                r#"A = [1 2; 3 4]; A([1 2; 3 4])"#,
+                "ans =\n\n   1   3\n   2   4\n\n",
+            ),
+            (
+                r#"v = 1:5; v([1 2; 3 4])"#,
+                "ans =\n\n   1   2\n   3   4\n\n",
+            ),
             (r#"v = (1:5)'; v([1 2 3])"#, "ans =\n\n   1\n   2\n   3\n\n"),
-            (r#"A = zeros(2, 3); A(2, 3) = 7; A"#, "A =\n\n   0   0   0\n   0   0   7\n\n"),
-            (r#"x = 1:3; x(2, :) = 4:6"#, "x =\n\n   1   2   3\n   4   5   6\n\n"),
-            (r#"A = [1 2; 3 4]; A(end+1, :) = [5 6]"#, "A =\n\n   1   2\n   3   4\n   5   6\n\n"),
+            (
+                r#"A = zeros(2, 3); A(2, 3) = 7; A"#,
+                "A =\n\n   0   0   0\n   0   0   7\n\n",
+            ),
+            (
+                r#"x = 1:3; x(2, :) = 4:6"#,
+                "x =\n\n   1   2   3\n   4   5   6\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(end+1, :) = [5 6]"#,
+                "A =\n\n   1   2\n   3   4\n   5   6\n\n",
+            ),
             (r#"s = 'abc'; s(2) = []"#, "s = ac\n"),
-            (r#"c = {1, 2, 3}; c(2) = []"#, "c =\n{\n  [1,1] = 1\n  [1,2] = 3\n}\n\n"),
-            (r#"c = {1, 2}; c{2} = []"#, "c =\n{\n  [1,1] = 1\n  [1,2] = [](0x0)\n}\n\n"),
+            (
+                r#"c = {1, 2, 3}; c(2) = []"#,
+                "c =\n{\n  [1,1] = 1\n  [1,2] = 3\n}\n\n",
+            ),
+            (
+                r#"c = {1, 2}; c{2} = []"#,
+                "c =\n{\n  [1,1] = 1\n  [1,2] = [](0x0)\n}\n\n",
+            ),
             (r#"A = [1 2 3]; A(logical([0 0 0]))"#, "ans = [](1x0)\n"),
-            (r#"A = ones(2, 2); A(:, :) = 5"#, "A =\n\n   5   5\n   5   5\n\n"),
+            (
+                r#"A = ones(2, 2); A(:, :) = 5"#,
+                "A =\n\n   5   5\n   5   5\n\n",
+            ),
             (r#"v = 1:4; v(end) = []"#, "v =\n\n   1   2   3\n\n"),
-            (r#"A = [1 2; 3 4]; A(:, end:-1:1)"#, "ans =\n\n   2   1\n   4   3\n\n"),
+            (
+                r#"A = [1 2; 3 4]; A(:, end:-1:1)"#,
+                "ans =\n\n   2   1\n   4   3\n\n",
+            ),
             (r#"v = 1:4; v(end/2)"#, "ans = 2\n"),
-            (r#"v = [1 2 3]; v(end+1) = v(end) * 2"#, "v =\n\n   1   2   3   6\n\n"),
-            (r#"A = [1 2; 3 4]; A(:)' * 2"#, "ans =\n\n   2   6   4   8\n\n"),
+            (
+                r#"v = [1 2 3]; v(end+1) = v(end) * 2"#,
+                "v =\n\n   1   2   3   6\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(:)' * 2"#,
+                "ans =\n\n   2   6   4   8\n\n",
+            ),
             (r#"c = {1, 2}; c{1} = 'a'; class(c{1})"#, "ans = char\n"),
-            (r#"A = zeros(2); A(2, :) = 1; A"#, "A =\n\n   0   0\n   1   1\n\n"),
-            (r#"v = 1:5; w = v; w(1) = 10; [v; w]"#, "ans =\n\n    1    2    3    4    5\n   10    2    3    4    5\n\n"),
-            (r#"v = 1:5; v(6:7) = 8"#, "v =\n\n   1   2   3   4   5   8   8\n\n"),
+            (
+                r#"A = zeros(2); A(2, :) = 1; A"#,
+                "A =\n\n   0   0\n   1   1\n\n",
+            ),
+            (
+                r#"v = 1:5; w = v; w(1) = 10; [v; w]"#,
+                "ans =\n\n    1    2    3    4    5\n   10    2    3    4    5\n\n",
+            ),
+            (
+                r#"v = 1:5; v(6:7) = 8"#,
+                "v =\n\n   1   2   3   4   5   8   8\n\n",
+            ),
             (r#"A = [1 2; 3 4]; A(1, :) = []"#, "A =\n\n   3   4\n\n"),
             (r#"v = 1:5; v(v > 2 & v < 5)"#, "ans =\n\n   3   4\n\n"),
             (r#"v = 1:5; v(v < 2 | v > 4)"#, "ans =\n\n   1   5\n\n"),
             (r#"v = 1:5; v(~(v == 3))"#, "ans =\n\n   1   2   4   5\n\n"),
-            (r#"A = [1 2 3; 4 5 6]; A(:, [true false true])"#, "ans =\n\n   1   3\n   4   6\n\n"),
+            (
+                r#"A = [1 2 3; 4 5 6]; A(:, [true false true])"#,
+                "ans =\n\n   1   3\n   4   6\n\n",
+            ),
             (r#"A = [1 2; 3 4]; A(end)"#, "ans = 4\n"),
-            (r#"A = [1 2; 3 4]; B = A(:, 1) * A(1, :)"#, "B =\n\n   1   2\n   3   6\n\n"),
+            (
+                r#"A = [1 2; 3 4]; B = A(:, 1) * A(1, :)"#,
+                "B =\n\n   1   2\n   3   6\n\n",
+            ),
             (r#"c = {1, [4 5 6]}; c{end}(end)"#, "ans = 6\n"),
-            (r#"A = [1 2; 3 4]; A(end, end+1) = 1"#, "A =\n\n   1   2   0\n   3   4   1\n\n"),
-            (r#"s.list = {}; s.list{end+1} = 'a'; s.list"#, "ans =\n{\n  [1,1] = a\n}\n\n"),
-            (r#"A = [1 2; 3 4]; A(2, 3) = 9"#, "A =\n\n   1   2   0\n   3   4   9\n\n"),
+            (
+                r#"A = [1 2; 3 4]; A(end, end+1) = 1"#,
+                "A =\n\n   1   2   0\n   3   4   1\n\n",
+            ),
+            (
+                r#"s.list = {}; s.list{end+1} = 'a'; s.list"#,
+                "ans =\n{\n  [1,1] = a\n}\n\n",
+            ),
+            (
+                r#"A = [1 2; 3 4]; A(2, 3) = 9"#,
+                "A =\n\n   1   2   0\n   3   4   9\n\n",
+            ),
             (r#"v = 1:5; v([end 1])"#, "ans =\n\n   5   1\n\n"),
             (r#"v = 1:5; v(:, 2:3)"#, "ans =\n\n   2   3\n\n"),
         ],
@@ -707,11 +884,17 @@ fn ranges() {
             (r#"numel(0:0.01:1)"#, "ans = 101\n"),
             (r#"(1:3)'"#, "ans =\n\n   1\n   2\n   3\n\n"),
             (r#"-1:1"#, "ans =\n\n  -1   0   1\n\n"),
-            (r#"linspace(0, 1, 3)"#, "ans =\n\n        0   0.5000   1.0000\n\n"),
+            (
+                r#"linspace(0, 1, 3)"#,
+                "ans =\n\n        0   0.5000   1.0000\n\n",
+            ),
             (r#"linspace(1, 2, 1)"#, "ans = 2\n"),
             (r#"numel(1:0.1:2)"#, "ans = 11\n"),
             (r#"x = 0:0.1:0.3; x(end)"#, "ans = 0.3000\n"),
-            (r#"x = 0:0.1:0.3; fprintf('%.20g\n', x)"#, "0\n0.10000000000000000555\n0.2000000000000000111\n0.2999999999999999889\n"),
+            (
+                r#"x = 0:0.1:0.3; fprintf('%.20g\n', x)"#,
+                "0\n0.10000000000000000555\n0.2000000000000000111\n0.2999999999999999889\n",
+            ),
             (r#"1:1"#, "ans = 1\n"),
             (r#"size(5:1)"#, "ans =\n\n   1   0\n\n"),
             (r#"x = 1:3; x(end:-1:1)"#, "ans =\n\n   3   2   1\n\n"),
@@ -742,11 +925,17 @@ fn operators_and_precedence() {
             (r#"2.^[1 2 3]"#, "ans =\n\n   2   4   8\n\n"),
             (r#"[1 2; 3 4]^2"#, "ans =\n\n    7   10\n   15   22\n\n"),
             (r#"[1 2; 3 4].^2"#, "ans =\n\n    1    4\n    9   16\n\n"),
-            (r#"[1 2; 3 4]^-1"#, "ans =\n\n  -2.0000   1.0000\n   1.5000  -0.5000\n\n"),
+            (
+                r#"[1 2; 3 4]^-1"#,
+                "ans =\n\n  -2.0000   1.0000\n   1.5000  -0.5000\n\n",
+            ),
             (r#"[1 2; 3 4]'"#, "ans =\n\n   1   3\n   2   4\n\n"),
             (r#"[1+2i 3-1i]'"#, "ans =\n\n   1 - 2i\n   3 + 1i\n\n"),
             (r#"[1+2i 3-1i].'"#, "ans =\n\n   1 + 2i\n   3 - 1i\n\n"),
-            (r#"A = [2 1; 1 3]; b = [3; 5]; A\b"#, "ans =\n\n   0.8000\n   1.4000\n\n"),
+            (
+                r#"A = [2 1; 1 3]; b = [3; 5]; A\b"#,
+                "ans =\n\n   0.8000\n   1.4000\n\n",
+            ),
             (r#"[1 2] / [3 4]"#, "ans = 0.4400\n"),
             (r#"6 / 3"#, "ans = 2\n"),
             (r#"1/0"#, "ans = Inf\n"),
@@ -755,11 +944,20 @@ fn operators_and_precedence() {
             (r#"2 \ 6"#, "ans = 3\n"),
             (r#"[1 2; 3 4] * [5; 6]"#, "ans =\n\n   17\n   39\n\n"),
             (r#"[1 2 3] * [4 5 6]'"#, "ans = 32\n"),
-            (r#"[1 2 3]' * [4 5 6]"#, "ans =\n\n    4    5    6\n    8   10   12\n   12   15   18\n\n"),
+            (
+                r#"[1 2 3]' * [4 5 6]"#,
+                "ans =\n\n    4    5    6\n    8   10   12\n   12   15   18\n\n",
+            ),
             (r#"[1 2 3] .* [4 5 6]"#, "ans =\n\n    4   10   18\n\n"),
-            (r#"[1 2 3] ./ [4 5 6]"#, "ans =\n\n   0.2500   0.4000   0.5000\n\n"),
+            (
+                r#"[1 2 3] ./ [4 5 6]"#,
+                "ans =\n\n   0.2500   0.4000   0.5000\n\n",
+            ),
             (r#"[1;2] + [10 20]"#, "ans =\n\n   11   21\n   12   22\n\n"),
-            (r#"[1 2 3] - [1; 1]"#, "ans =\n\n   0   1   2\n   0   1   2\n\n"),
+            (
+                r#"[1 2 3] - [1; 1]"#,
+                "ans =\n\n   0   1   2\n   0   1   2\n\n",
+            ),
             (r#"[1 2 3] == [1 5 3]"#, "ans =\n\n  1  0  1\n\n"),
             (r#"[1 2 3] ~= 2"#, "ans =\n\n  1  0  1\n\n"),
             (r#"1 < 2"#, "ans = 1\n"),
@@ -782,23 +980,38 @@ fn operators_and_precedence() {
             (r#"'a' + 1"#, "ans = 98\n"),
             (r#"['a' 'b'] == 'ab'"#, "ans =\n\n  1  1\n\n"),
             (r#"1 + 2i * 3"#, "ans =  1 + 6i\n"),
-            (r#"[1 2; 3 4] \ [5; 6]"#, "ans =\n\n  -4.0000\n   4.5000\n\n"),
+            (
+                r#"[1 2; 3 4] \ [5; 6]"#,
+                "ans =\n\n  -4.0000\n   4.5000\n\n",
+            ),
             (r#"7 - [1 2 3]"#, "ans =\n\n   6   5   4\n\n"),
             (r#"0.1 + 0.2 == 0.3"#, "ans = 0\n"),
             (r#"abs(0.1 + 0.2 - 0.3) < eps"#, "ans = 1\n"),
             (r#"~isempty([])"#, "ans = 0\n"),
             (r#"~~5"#, "ans = 1\n"),
-            (r#"[1 2; 3 4] .^ -1"#, "ans =\n\n   1.0000   0.5000\n   0.3333   0.2500\n\n"),
+            (
+                r#"[1 2; 3 4] .^ -1"#,
+                "ans =\n\n   1.0000   0.5000\n   0.3333   0.2500\n\n",
+            ),
             (r#"[2 4] .^ 0.5"#, "ans =\n\n   1.4142   2.0000\n\n"),
             (r#"[1 2] .* [3; 4]"#, "ans =\n\n   3   6\n   4   8\n\n"),
             (r#"[1 2; 3 4] ./ [1 2]"#, "ans =\n\n   1   1\n   3   2\n\n"),
             (r#"[1 2]' .^ [1 2]"#, "ans =\n\n   1   1\n   2   4\n\n"),
             (r#"x = 3; y = -x^2"#, "y = -9\n"),
             (r#"x = 3; -x'"#, "ans = -3\n"),
-            (r#"a = [1 2 3]; a'*a"#, "ans =\n\n   1   2   3\n   2   4   6\n   3   6   9\n\n"),
+            (
+                r#"a = [1 2 3]; a'*a"#,
+                "ans =\n\n   1   2   3\n   2   4   6\n   3   6   9\n\n",
+            ),
             (r#"2 * [1 2; 3 4]"#, "ans =\n\n   2   4\n   6   8\n\n"),
-            (r#"[1 2; 3 4] / 2"#, "ans =\n\n   0.5000   1.0000\n   1.5000   2.0000\n\n"),
-            (r#"[1 2; 3 4] / [1 0; 0 2]"#, "ans =\n\n   1   1\n   3   2\n\n"),
+            (
+                r#"[1 2; 3 4] / 2"#,
+                "ans =\n\n   0.5000   1.0000\n   1.5000   2.0000\n\n",
+            ),
+            (
+                r#"[1 2; 3 4] / [1 0; 0 2]"#,
+                "ans =\n\n   1   1\n   3   2\n\n",
+            ),
             (r#"1:3 == 2"#, "ans =\n\n  0  1  0\n\n"),
             (r#"~(1:3 > 1)"#, "ans =\n\n  1  0  0\n\n"),
             (r#"3 > 2 > 1"#, "ans = 0\n"),
@@ -1110,7 +1323,10 @@ fn strings_and_predicates() {
             (r#"num2str(5) == '5'"#, "ans = 1\n"),
             (r#"lower('ABC123')"#, "ans = abc123\n"),
             (r#"num2str(3) + 0"#, "ans = 51\n"),
-            (r#"x = 3; ['x is ' num2str(x) ', done']"#, "ans = x is 3, done\n"),
+            (
+                r#"x = 3; ['x is ' num2str(x) ', done']"#,
+                "ans = x is 3, done\n",
+            ),
             (r#"sprintf('%s', 'x')"#, "ans = x\n"),
             (r#"strtrim(sprintf('  a\n'))"#, "ans = a\n"),
             (r#"char(65)"#, "ans = A\n"),
@@ -1162,7 +1378,10 @@ fn reductions() {
             (r#"min([])"#, "ans = [](0x0)\n"),
             (r#"mean([1 2 3 4])"#, "ans = 2.5000\n"),
             (r#"mean([1 2; 3 4])"#, "ans =\n\n   2   3\n\n"),
-            (r#"mean([1 2; 3 4], 2)"#, "ans =\n\n   1.5000\n   3.5000\n\n"),
+            (
+                r#"mean([1 2; 3 4], 2)"#,
+                "ans =\n\n   1.5000\n   3.5000\n\n",
+            ),
             (r#"cumsum(1:5)"#, "ans =\n\n    1    3    6   10   15\n\n"),
             (r#"cumsum([1 2; 3 4])"#, "ans =\n\n   1   2\n   4   6\n\n"),
             (r#"cumprod([1 2 3])"#, "ans =\n\n   1   2   6\n\n"),
@@ -1171,7 +1390,10 @@ fn reductions() {
             (r#"diff([1 2; 4 8])"#, "ans =\n\n   3   6\n\n"),
             (r#"sort([3 1 2])"#, "ans =\n\n   1   2   3\n\n"),
             (r#"sort([3 1 2], 'descend')"#, "ans =\n\n   3   2   1\n\n"),
-            (r#"[s, i] = sort([3 1 2])"#, "s =\n\n   1   2   3\n\ni =\n\n   2   3   1\n\n"),
+            (
+                r#"[s, i] = sort([3 1 2])"#,
+                "s =\n\n   1   2   3\n\ni =\n\n   2   3   1\n\n",
+            ),
             (r#"sort([3 1; 2 5])"#, "ans =\n\n   2   1\n   3   5\n\n"),
             (r#"find([0 1 0 1])"#, "ans =\n\n   2   4\n\n"),
             (r#"find([0 1 0 1], 1)"#, "ans = 2\n"),
@@ -1185,7 +1407,10 @@ fn reductions() {
             (r#"all([1 1; 0 1])"#, "ans =\n\n  0  1\n\n"),
             (r#"trapz([1 2 3])"#, "ans = 4\n"),
             (r#"trapz([0 1 2], [0 1 4])"#, "ans = 3\n"),
-            (r#"x = linspace(0, pi, 101); trapz(x, sin(x))"#, "ans = 1.9998\n"),
+            (
+                r#"x = linspace(0, pi, 101); trapz(x, sin(x))"#,
+                "ans = 1.9998\n",
+            ),
             (r#"norm([3 4])"#, "ans = 5\n"),
             (r#"norm([1 2; 3 4])"#, "ans = 5.4650\n"),
             (r#"norm([1 2 3], 1)"#, "ans = 6\n"),
@@ -1202,7 +1427,10 @@ fn reductions() {
             (r#"mean([])"#, "ans = NaN\n"),
             (r#"sum([true true false])"#, "ans = 2\n"),
             (r#"max([])"#, "ans = [](0x0)\n"),
-            (r#"[m, i] = max([2 7; 9 1])"#, "m =\n\n   9   7\n\ni =\n\n   2   1\n\n"),
+            (
+                r#"[m, i] = max([2 7; 9 1])"#,
+                "m =\n\n   9   7\n\ni =\n\n   2   1\n\n",
+            ),
             (r#"min([4 2 8], [], 2)"#, "ans = 2\n"),
             (r#"cumsum([1 2 3]')"#, "ans =\n\n   1\n   3\n   6\n\n"),
             (r#"prod([])"#, "ans = 1\n"),
@@ -1224,16 +1452,31 @@ fn reductions() {
             (r#"[a, b, c] = size(ones(2,3))"#, "a = 2\nb = 3\nc = 1\n"),
             (r#"cummax([1 3 2 5])"#, "ans =\n\n   1   3   3   5\n\n"),
             (r#"sum([1 2 3] > 1)"#, "ans = 2\n"),
-            (r#"max([1 2; 3 4], 2.5)"#, "ans =\n\n   2.5000   2.5000\n   3.0000   4.0000\n\n"),
+            (
+                r#"max([1 2; 3 4], 2.5)"#,
+                "ans =\n\n   2.5000   2.5000\n   3.0000   4.0000\n\n",
+            ),
             (r#"max([1 NaN; 3 2])"#, "ans =\n\n   3   2\n\n"),
-            (r#"min([1 2; 3 4], [2 1; 1 5])"#, "ans =\n\n   1   1\n   1   4\n\n"),
-            (r#"cumsum([1 2; 3 4], 2)"#, "ans =\n\n   1   3\n   3   7\n\n"),
+            (
+                r#"min([1 2; 3 4], [2 1; 1 5])"#,
+                "ans =\n\n   1   1\n   1   4\n\n",
+            ),
+            (
+                r#"cumsum([1 2; 3 4], 2)"#,
+                "ans =\n\n   1   3\n   3   7\n\n",
+            ),
             (r#"prod([1 2; 3 4], 2)"#, "ans =\n\n    2\n   12\n\n"),
             (r#"mean([true false])"#, "ans = 0.5000\n"),
             (r#"any([0 1; 0 0], 2)"#, "ans =\n\n  1\n  0\n\n"),
-            (r#"[s, i] = sort([3 1; 2 5], 'descend')"#, "s =\n\n   3   5\n   2   1\n\ni =\n\n   1   2\n   2   1\n\n"),
+            (
+                r#"[s, i] = sort([3 1; 2 5], 'descend')"#,
+                "s =\n\n   3   5\n   2   1\n\ni =\n\n   1   2\n   2   1\n\n",
+            ),
             (r#"find([1 0 1 1], 2)"#, "ans =\n\n   1   3\n\n"),
-            (r#"[r, c, v] = find([0 5; 7 0])"#, "r =\n\n   2\n   1\n\nc =\n\n   1\n   2\n\nv =\n\n   7\n   5\n\n"),
+            (
+                r#"[r, c, v] = find([0 5; 7 0])"#,
+                "r =\n\n   2\n   1\n\nc =\n\n   1\n   2\n\nv =\n\n   7\n   5\n\n",
+            ),
             (r#"norm([3+4i 0])"#, "ans = 5\n"),
             (r#"numel({1, 2, 3})"#, "ans = 3\n"),
             (r#"size({1, 2})"#, "ans =\n\n   1   2\n\n"),
@@ -1396,7 +1639,10 @@ fn elementary_functions() {
             (r#"tan(pi/4)"#, "ans = 1.0000\n"),
             (r#"asin(2)"#, "ans =  1.5708 - 1.3170i\n"),
             (r#"acos(0.5)"#, "ans = 1.0472\n"),
-            (r#"exp([0 1 2])"#, "ans =\n\n   1.0000   2.7183   7.3891\n\n"),
+            (
+                r#"exp([0 1 2])"#,
+                "ans =\n\n   1.0000   2.7183   7.3891\n\n",
+            ),
             (r#"cosh(0)"#, "ans = 1\n"),
             (r#"sinh(1)"#, "ans = 1.1752\n"),
             (r#"tanh(1)"#, "ans = 0.7616\n"),
@@ -1414,7 +1660,10 @@ fn elementary_functions() {
             (r#"round(pi*100)/100"#, "ans = 3.1400\n"),
             (r#"10^-3"#, "ans = 1.0000e-03\n"),
             (r#"1e-3 == 0.001"#, "ans = 1\n"),
-            (r#"log([-1 1])"#, "ans =\n\n        0 + 3.1416i        0 +      0i\n\n"),
+            (
+                r#"log([-1 1])"#,
+                "ans =\n\n        0 + 3.1416i        0 +      0i\n\n",
+            ),
             (r#"abs(-0)"#, "ans = 0\n"),
             (r#"mod(-7, 3)"#, "ans = 2\n"),
             (r#"rem(-7, 3)"#, "ans = -1\n"),
@@ -1432,8 +1681,14 @@ fn elementary_functions() {
             (r#"ceil(0.1)"#, "ans = 1\n"),
             (r#"sign(-0.5)"#, "ans = -1\n"),
             (r#"atan(1) * 4"#, "ans = 3.1416\n"),
-            (r#"sin([0 pi/2 pi])"#, "ans =\n\n        0   1.0000   0.0000\n\n"),
-            (r#"cos(0:pi/2:pi)"#, "ans =\n\n   1.0000e+00   6.1232e-17  -1.0000e+00\n\n"),
+            (
+                r#"sin([0 pi/2 pi])"#,
+                "ans =\n\n        0   1.0000   0.0000\n\n",
+            ),
+            (
+                r#"cos(0:pi/2:pi)"#,
+                "ans =\n\n   1.0000e+00   6.1232e-17  -1.0000e+00\n\n",
+            ),
             (r#"mod(10, 2.5)"#, "ans = 0\n"),
             (r#"rem(10.5, 3)"#, "ans = 1.5000\n"),
             (r#"isreal(1+0i)"#, "ans = 1\n"),
@@ -1624,6 +1879,8 @@ fn errors_exit_with_status_1() {
 ///   `v = [5 6 7]; v(v == 6) = 60`
 ///   `v = 1:4; v(logical(mod(v, 2))) = 0`
 ///   `v = 1:4; v(find(v > 2)) = 0`
+///   `v = 1:5; v(v > 10) = []`
+///   `x = 1:5; x(x == 3) = []; x`
 /// - A statement starting `name * expr` (spaces around `*`) is taken as command syntax, so `A * x`, `x * y`, `a * 2` fail with "Undefined function or variable" (`a*2`, `a / 2`, `a - 1` work):
 ///   `a = 3; a * 2`
 ///   `x = [1 2]; y = [3; 4]; x * y`
@@ -1763,6 +2020,16 @@ fn errors_exit_with_status_1() {
 ///   `poly([1 2; 3 4])`
 ///   `roots([1 -6 11 -6])`
 ///   `x = [1 2; 3 4] / [5 6; 7 8]`
+/// - format long matrices: Octave switches to e-format when ld + rd > 16 (digits left of the point of the largest + digits right needed by the smallest, e.g. [1.5 12.25], [pi 10*pi], (1:6)*pi); odelab stays fixed and prints 17 significant digits (`31.415926535897931`):
+///   `format long; A = (1:6)*pi`
+///   `format long; a = [pi 10*pi]`
+///   `format long; b = [1.5 12.25]`
+///   `format long; e = [0.5 -10.5]`
+///   `format long; z = [1+2i 10.5i]`
+/// - printf with a char matrix argument reads it row by row; Octave/MATLAB read column-major (`['ab'; 'cd']` -> `acbd`):
+///   `fprintf('%s\n', ['ab'; 'cd'])`
+/// - `A(:, :) = []` on a 2x2 leaves a 2x0 matrix; Octave gives 0x2:
+///   `A = [1 2; 3 4]; A(:, :) = []`
 #[test]
 fn known_differences() {
     check_all(
@@ -1777,6 +2044,8 @@ fn known_differences() {
             (r#"v = [5 6 7]; v(v == 6) = 60"#, "v =\n\n    5   60    7\n\n"),
             (r#"v = 1:4; v(logical(mod(v, 2))) = 0"#, "v =\n\n   0   2   0   4\n\n"),
             (r#"v = 1:4; v(find(v > 2)) = 0"#, "v =\n\n   1   2   0   0\n\n"),
+            (r#"v = 1:5; v(v > 10) = []"#, "v =\n\n   1   2   3   4   5\n\n"),
+            (r#"x = 1:5; x(x == 3) = []; x"#, "x =\n\n   1   2   4   5\n\n"),
             // cmdsyntax
             (r#"a = 3; a * 2"#, "ans = 6\n"),
             (r#"x = [1 2]; y = [3; 4]; x * y"#, "ans = 11\n"),
@@ -1916,6 +2185,16 @@ fn known_differences() {
             (r#"poly([1 2; 3 4])"#, "ans =\n\n   1  -5  -2\n\n"),
             (r#"roots([1 -6 11 -6])"#, "ans =\n\n   3\n   2\n   1\n\n"),
             (r#"x = [1 2; 3 4] / [5 6; 7 8]"#, "x =\n\n   3  -2\n   2  -1\n\n"),
+            // format_long_e
+            (r#"format long; A = (1:6)*pi"#, "A =\n\n Columns 1 through 3:\n\n   3.141592653589793e+00   6.283185307179586e+00   9.424777960769379e+00\n\n Columns 4 through 6:\n\n   1.256637061435917e+01   1.570796326794897e+01   1.884955592153876e+01\n\n"),
+            (r#"format long; a = [pi 10*pi]"#, "a =\n\n   3.141592653589793e+00   3.141592653589793e+01\n\n"),
+            (r#"format long; b = [1.5 12.25]"#, "b =\n\n   1.500000000000000e+00   1.225000000000000e+01\n\n"),
+            (r#"format long; e = [0.5 -10.5]"#, "e =\n\n   5.000000000000000e-01  -1.050000000000000e+01\n\n"),
+            (r#"format long; z = [1+2i 10.5i]"#, "z =\n\n Column 1:\n\n   1.000000000000000e+00 + 2.000000000000000e+00i\n\n Column 2:\n\n                       0 + 1.050000000000000e+01i\n\n"),
+            // printf_colmajor
+            (r#"fprintf('%s\n', ['ab'; 'cd'])"#, "acbd\n"),
+            // delete_all
+            (r#"A = [1 2; 3 4]; A(:, :) = []"#, "A = [](0x2)\n"),
         ],
     );
 }
@@ -1923,7 +2202,7 @@ fn known_differences() {
 // Intended differences, not asserted (odelab's output differs from Octave's on
 // purpose, or the feature is documented as unsupported):
 //
-// - Octave's diagonal-matrix type prints a `Diagonal Matrix` header (eye, diag, eye*3, M^0, A(end,end)=5 on eye):
+// - Octave's diagonal-matrix type prints a `Diagonal Matrix` header (eye, diag, eye*3, M^0, A(end,end)=5 on eye); expm is also missing from odelab:
 //     A = eye(3)
 //     A = -eye(2)
 //     A = eye(2); A(end, end) = 5
@@ -1980,7 +2259,6 @@ fn known_differences() {
 //
 // - `['abc'; 'de']`: Octave pads the shorter row; MATLAB (and odelab) error:
 //     ['abc'; 'de']
-//     ['abc'; 'de']
 //
 // - mat2str('abc'): Octave errors, MATLAB (and odelab) return `'abc'` with quotes:
 //     mat2str('abc')
@@ -1991,9 +2269,13 @@ fn known_differences() {
 // - `2 ^ [1 2; 3 4]` (scalar ^ matrix needs eig/expm, documented unsupported); odelab's message wrongly speaks of incorrect dimensions:
 //     2 ^ [1 2; 3 4]
 //
-// - `struct('a', {})` is an empty struct array (documented unsupported); odelab silently builds a scalar struct with a = {}(0x0):
+// - Struct arrays (documented unsupported): `r(k).v = k` errors as designed, but `struct('a', {})` silently builds a scalar struct with a = {}(0x0) instead of an empty struct array:
+//     for k = 1:3, r(k).v = k; end
 //     s = struct('a', {})
 //
 // - Floating-point rounding where odelab is exact and LAPACK leaves noise (det 4 vs 4.0000; inv(A)*A):
 //     det([2 -1 0; -1 2 -1; 0 -1 2])
 //     A = [1 2; 3 4]; A^-1 * A
+//
+// - Octave-only syntax: chained assignment `A = b = 1`:
+//     A = magic4 = 1
