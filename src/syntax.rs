@@ -12,5 +12,5 @@ pub mod pretty;
 mod span;
 
 pub use error::SyntaxError;
-pub use parser::parse_program;
+pub use parser::{parse_expression_at, parse_program};
 pub use span::{LineIndex, Span, Spanned};

@@ -183,7 +183,9 @@ fn statements_and_commands() {
         .iter()
         .map(|s| match &s.node {
             Stmt::Section(t) => format!("section {t}"),
-            Stmt::Command { name, words, print } => format!(
+            Stmt::Command {
+                name, words, print, ..
+            } => format!(
                 "command {} {:?} {print}",
                 name.node,
                 words.iter().map(|w| w.node.clone()).collect::<Vec<_>>()

@@ -32,13 +32,11 @@ impl Interp {
             }
             return Ok(());
         }
+        // Evaluate the subscripts first, with the variable still in place:
+        // they may read it (`v(v > 2) = 0`), and `end` sees its old value.
+        let steps = self.path_steps(frame, t)?;
         let mut current = self.take_store(frame, &t.store);
-        // Evaluate the subscripts before changing anything; `end` sees
-        // the value as it is before the assignment.
-        let result = match self.eval_path(frame, t, current.as_ref()) {
-            Ok(steps) => assign_in(&mut current, &steps, v),
-            Err(e) => Err(e),
-        };
+        let result = assign_in(&mut current, &steps, v);
         if let Some(c) = current {
             self.restore_store(frame, &t.store, c);
         }
@@ -54,11 +52,9 @@ impl Interp {
         t: &Target,
         write: impl FnOnce(Option<Value>, &[(Step, Span)]) -> EvalResult<Value>,
     ) -> EvalResult<()> {
+        let steps = self.path_steps(frame, t)?;
         let current = self.take_store(frame, &t.store);
-        let result = match self.eval_path(frame, t, current.as_ref()) {
-            Ok(steps) => write(current.clone(), &steps),
-            Err(e) => Err(e),
-        };
+        let result = write(current.clone(), &steps);
         match result {
             Ok(v) => {
                 self.restore_store(frame, &t.store, v);
@@ -71,6 +67,17 @@ impl Interp {
                 Err(e)
             }
         }
+    }
+
+    /// The evaluated path of `t`, read against the variable's current value.
+    fn path_steps(&mut self, frame: &mut Frame, t: &Target) -> EvalResult<Vec<(Step, Span)>> {
+        let now = match &t.store {
+            Store::Slot(s) => frame[*s].clone(),
+            Store::Global(n) => self.globals.get(n.as_ref()).cloned(),
+        };
+        // `now` is dropped on return, so an array held once is again held
+        // once when it is written.
+        self.eval_path(frame, t, now.as_ref())
     }
 
     fn take_store(&mut self, frame: &mut Frame, store: &Store) -> Option<Value> {

@@ -291,6 +291,8 @@ pub enum Op {
     Expr {
         /// The expression.
         node: Node,
+        /// Where its value is kept as `ans`.
+        ans: Slot,
         /// Variable name when the expression is just a variable.
         name: Option<Rc<str>>,
         /// Whether to display.

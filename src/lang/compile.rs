@@ -134,6 +134,7 @@ impl<'a> Compiler<'a> {
                 };
                 Op::Expr {
                     node: self.root(expr)?,
+                    ans: self.scope.slot("ans"),
                     name,
                     print: *print,
                     span,
@@ -182,7 +183,26 @@ impl<'a> Compiler<'a> {
                     }
                 }
             }
-            Stmt::Command { name, words, print } => self.command(name, words, *print, span)?,
+            Stmt::Command {
+                name,
+                source,
+                print,
+                ..
+            } if self.scope.get(&name.node).is_some() => {
+                // MATLAB reads `x -1` as an expression when `x` is a variable.
+                let e = crate::syntax::parse_expression_at(source, span.start as usize)
+                    .map_err(|e| misplaced(&e.message, e.span))?;
+                Op::Expr {
+                    node: self.root(&e)?,
+                    ans: self.scope.slot("ans"),
+                    name: None,
+                    print: *print,
+                    span,
+                }
+            }
+            Stmt::Command {
+                name, words, print, ..
+            } => self.command(name, words, *print, span)?,
             Stmt::If { arms, otherwise } => Op::If {
                 arms: arms
                     .iter()
@@ -550,6 +570,7 @@ impl<'a> Compiler<'a> {
         let body_node = sub.expr(body)?;
         let code = AnonCode {
             n_params: params.len(),
+            varargin: params.last().is_some_and(|p| p == "varargin"),
             n_slots: inner.len(),
             body: body_node,
             text: expr_to_string(whole),
@@ -671,6 +692,7 @@ fn collect_assigned(body: &[SStmt], names: &mut Vec<String>, globals: &mut Vec<S
             Stmt::Global(vs) | Stmt::Persistent(vs) => {
                 globals.extend(vs.iter().map(|v| v.node.clone()));
             }
+            Stmt::Expr { .. } => names.push("ans".into()),
             Stmt::Command { name, words, .. } if name.node == "syms" => {
                 for w in words {
                     let n: String = w

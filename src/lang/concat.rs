@@ -173,35 +173,16 @@ fn stack_cells(rows: Vec<CellArray>) -> EvalResult<CellArray> {
     })
 }
 
-/// `{a, b; c, d}`: each element becomes one cell (cells nest).
+/// `{a, b; c, d}`: each element becomes one cell, so cells nest
+/// (`{1, {2}}` holds a cell), as in MATLAB and Octave.
 pub fn cell_literal(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
     let row_cells: Vec<CellArray> = rows
         .into_iter()
         .filter(|r| !r.is_empty())
-        .map(|r| {
-            // A cell inside a cell literal is concatenated, as in MATLAB.
-            let mut data = Vec::new();
-            let mut height = 1;
-            let mut cols = 0;
-            for v in r {
-                match v {
-                    Value::Cell(c) if c.data.is_empty() => {}
-                    Value::Cell(c) => {
-                        height = c.rows;
-                        cols += c.cols;
-                        data.extend(c.data.iter().cloned());
-                    }
-                    other => {
-                        cols += 1;
-                        data.push(other);
-                    }
-                }
-            }
-            CellArray {
-                rows: if cols == 0 { 0 } else { height },
-                cols,
-                data,
-            }
+        .map(|r| CellArray {
+            rows: 1,
+            cols: r.len(),
+            data: r,
         })
         .collect();
     Ok(Value::Cell(Rc::new(stack_cells(row_cells)?)))

@@ -32,7 +32,7 @@ impl Format {
     fn max_width(self) -> i32 {
         match self {
             Format::Short => 10,
-            Format::Long => 20,
+            Format::Long => 19,
         }
     }
 
@@ -196,14 +196,10 @@ fn complex_parts(re: f64, im: f64, lay_re: Layout, lay_im: Layout, pad: bool) ->
     }
 }
 
-/// A complex scalar: the real part keeps its sign slot (` 3 + 4i`).
+/// A complex scalar: both parts in the shared field widths Octave's
+/// `make_complex_scalar_format` gives them (` 10 +  1i`, `      0 - 0.5000i`).
 fn complex_scalar(re: f64, im: f64, lay_re: Layout, lay_im: Layout) -> String {
-    let text = complex_parts(re, im, lay_re, lay_im, false);
-    if re < 0.0 || re.is_nan() {
-        text
-    } else {
-        format!(" {text}")
-    }
+    complex_parts(re, im, lay_re, lay_im, true)
 }
 
 fn layouts_complex(a: &Array, fmt: Format, scalar: bool) -> (Layout, Layout) {
@@ -299,16 +295,14 @@ pub fn disp(v: &Value, fmt: Format) -> String {
         }
         Value::Array(a) => {
             if a.is_empty() {
-                if a.class() == NumClass::Char {
+                if a.class() == NumClass::Char && a.rows() <= 1 {
                     return "\n".into();
                 }
-                return String::new();
-            }
-            if a.class() == NumClass::Char {
-                return matrix_body(a, fmt);
+                return format!("[]({}x{})\n", a.rows(), a.cols());
             }
             matrix_body(a, fmt)
         }
+        Value::Cell(c) if c.data.is_empty() => format!("{{}}({}x{})\n", c.rows, c.cols),
         Value::Cell(c) => cell_body(c, fmt, 0),
         Value::Struct(s) => struct_body(s, fmt, 4),
         Value::Func(f) => format!("{}\n", f.text()),
@@ -380,9 +374,10 @@ fn cell_body(c: &CellArray, fmt: Format, depth: usize) -> String {
             let v = &c.data[col * c.rows + row];
             let label = format!("[{},{}]", row + 1, col + 1);
             match v {
-                Value::Cell(inner) => {
+                Value::Cell(inner) if !inner.data.is_empty() => {
                     out.push_str(&format!("{pad}  {label} =\n"));
                     out.push_str(&cell_body(inner, fmt, depth + 2));
+                    out.push('\n');
                 }
                 _ => {
                     let shown = display(&label, v, fmt);
@@ -407,6 +402,10 @@ fn struct_body(s: &Struct, fmt: Format, depth: usize) -> String {
                     " ".repeat(depth),
                     struct_body(inner, fmt, depth + 4)
                 ));
+            }
+            // Octave prints an anonymous function's text at column 0.
+            Value::Func(f) if matches!(f.as_ref(), super::function::FuncValue::Anon { .. }) => {
+                out.push_str(&format!("{}{name} =\n\n{}\n\n", " ".repeat(depth), f.text()));
             }
             _ => {
                 let shown = display(name, v, fmt);

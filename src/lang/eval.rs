@@ -218,6 +218,10 @@ impl Interp {
         nargout: usize,
     ) -> EvalResult<Outputs> {
         match node {
+            Node::Scalar { fast, slow } => match scalar::eval(frame, fast) {
+                Some(v) => Ok(Outputs::One(Value::Num(v))),
+                None => self.eval_multi(frame, slow, nargout),
+            },
             Node::Call { callee, args, span } => {
                 let argv = self.eval_args(frame, args)?;
                 self.call(callee, argv, nargout).map_err(|e| e.at(*span))
@@ -343,7 +347,13 @@ impl Interp {
                 for row in rows {
                     let mut r = Vec::with_capacity(row.len());
                     for e in row {
-                        r.push(self.eval(frame, e)?);
+                        match e {
+                            // `{c{:}}` holds the elements of c.
+                            Node::CellIndex { .. } => {
+                                r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec())
+                            }
+                            _ => r.push(self.eval(frame, e)?),
+                        }
                     }
                     vals.push(r);
                 }
@@ -451,7 +461,23 @@ impl Interp {
             FuncValue::Named { callee, .. } => self.call(callee, args, nargout),
             FuncValue::Anon { code, captured } => {
                 check_interrupt()?;
-                if args.len() > code.n_params {
+                let mut args = args;
+                if code.varargin {
+                    // Arguments from the `varargin` position on become one cell.
+                    let fixed = code.n_params - 1;
+                    let rest: Vec<Value> = if args.len() > fixed {
+                        args.split_off(fixed)
+                    } else {
+                        Vec::new()
+                    };
+                    args.resize(fixed, Value::empty());
+                    let n = rest.len();
+                    args.push(Value::Cell(Rc::new(CellArray {
+                        rows: 1,
+                        cols: n,
+                        data: rest,
+                    })));
+                } else if args.len() > code.n_params {
                     return Err(ErrorKind::TooManyInputs.into());
                 }
                 if self.calls.len() >= MAX_RECURSION {
@@ -471,7 +497,8 @@ impl Interp {
                     nargin: n_args,
                     nargout,
                 });
-                let r = self.eval_multi(&mut frame, &code.body, nargout.max(1));
+                // A statement `f(5)` asks for no output, so `@(x) disp(x)` works.
+                let r = self.eval_multi(&mut frame, &code.body, nargout);
                 self.calls.pop();
                 r
             }
@@ -576,8 +603,8 @@ impl Interp {
         })
     }
 
-    pub(super) fn output_name(&self, _f: &UserFunction, k: usize) -> String {
-        format!("output {}", k + 1)
+    pub(super) fn output_name(&self, f: &UserFunction, k: usize) -> String {
+        f.output_names.get(k).map_or_else(|| format!("output {}", k + 1), |n| n.to_string())
     }
 
     /// `nargin` of the innermost call.

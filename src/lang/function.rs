@@ -24,6 +24,8 @@ pub enum Callee {
 pub struct AnonCode {
     /// Number of parameters (they occupy the first slots).
     pub n_params: usize,
+    /// Whether the last parameter is `varargin` (it collects the rest).
+    pub varargin: bool,
     /// Frame size: parameters, then captured variables.
     pub n_slots: usize,
     /// The body expression.

@@ -403,7 +403,10 @@ pub fn assign_array(target: &mut Array, subs: &[Sub], rhs: &Array) -> EvalResult
     }
     target.set_shape(shape.0, shape.1);
     let class = match (target.class(), rhs.class()) {
-        _ if was_empty => rhs.class(),
+        // Into an empty double: char stays char (building strings), a
+        // logical becomes double, as Octave does.
+        _ if was_empty && rhs.class() == NumClass::Char => NumClass::Char,
+        _ if was_empty => NumClass::Double,
         (a, b) if a == b => a,
         (NumClass::Char, NumClass::Double) => NumClass::Char,
         _ => NumClass::Double,
@@ -486,7 +489,10 @@ pub fn delete(shape: (usize, usize), subs: &[Sub]) -> EvalResult<(usize, usize, 
                 || r.count(rows) == rows && keep_of(&r.positions(rows), rows).is_empty();
             let all_cols = matches!(c, Sub::All)
                 || c.count(cols) == cols && keep_of(&c.positions(cols), cols).is_empty();
-            if all_rows {
+            if all_rows && all_cols {
+                // `A(:, :) = []` removes every row.
+                Ok((0, cols, Vec::new()))
+            } else if all_rows {
                 let kc = keep_of(&c.positions(cols), cols);
                 let at = kc
                     .iter()

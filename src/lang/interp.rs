@@ -13,6 +13,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use crate::syntax::ast::{self};
 use crate::syntax::Span;
 
+use super::array::Array;
 use super::assign::store_element;
 use super::builtins::{self};
 use super::compile::{is_empty_literal, Compiler, Node, Op, PathStep, Scope, Slot, Store, Target};
@@ -70,6 +71,7 @@ pub struct UserFunction {
     pub(super) params: Vec<Slot>,
     pub(super) varargin: Option<Slot>,
     pub(super) outputs: Vec<Slot>,
+    pub(super) output_names: Vec<Rc<str>>,
     pub(super) varargout: Option<Slot>,
     pub(super) n_slots: usize,
     pub(super) body: Vec<Op>,
@@ -181,6 +183,7 @@ impl Interp {
                         params: Vec::new(),
                         varargin: None,
                         outputs: Vec::new(),
+                        output_names: Vec::new(),
                         varargout: None,
                         n_slots: 0,
                         body: Vec::new(),
@@ -243,6 +246,7 @@ impl Interp {
             name: Rc::from(f.name.node.as_str()),
             params,
             varargin,
+            output_names: f.outputs.iter().map(|o| Rc::from(o.node.as_str())).collect(),
             outputs,
             varargout,
             n_slots: scope.len(),
@@ -287,6 +291,7 @@ impl Interp {
         match op {
             Op::Expr {
                 node,
+                ans,
                 name,
                 print,
                 span,
@@ -299,14 +304,12 @@ impl Interp {
                     return Ok(Flow::Normal);
                 }
                 let out = self.eval_multi(frame, node, 0).map_err(|e| e.at(*span))?;
-                if let Some(v) = out.first() {
+                // `c{:}` shows every element as `ans`, and keeps the last.
+                for v in out.into_vec() {
                     if *print {
                         self.show("ans", &v);
                     }
-                    let slot = self.scope_slot_for_ans(frame);
-                    if let Some(s) = slot {
-                        frame[s] = Some(v);
-                    }
+                    frame[*ans] = Some(v);
                 }
             }
             Op::Assign {
@@ -459,21 +462,6 @@ impl Interp {
         Ok(Flow::Normal)
     }
 
-    pub(super) fn scope_slot_for_ans(&mut self, frame: &mut Frame) -> Option<Slot> {
-        // `ans` lives in the workspace frame only when this frame is it.
-        if frame.len() >= self.scope.len() {
-            if let Some(s) = self.scope.get("ans") {
-                return (s < frame.len()).then_some(s);
-            }
-            let s = self.scope.slot("ans");
-            if frame.len() <= s {
-                frame.resize(s + 1, None);
-            }
-            return Some(s);
-        }
-        None
-    }
-
     pub(super) fn show_target(&mut self, frame: &Frame, t: &Target) {
         let v = match &t.store {
             Store::Slot(s) => frame[*s].clone(),
@@ -521,6 +509,11 @@ impl Interp {
                 .to_f64("range end")
                 .map_err(|e| e.at(span))?;
             let n = range_count(a, s, b);
+            if n == 0 {
+                // MATLAB leaves the variable empty after a loop that never ran.
+                self.assign(frame, var, Value::from_array(Array::new(1, 0, Vec::new())))?;
+                return Ok(Flow::Normal);
+            }
             let last = range_last(a, s, b, n);
             for k in 0..n {
                 check_interrupt()?;
@@ -539,6 +532,9 @@ impl Interp {
         }
         let v = self.eval(frame, values)?;
         let (rows, cols) = v.size();
+        if cols == 0 || rows == 0 {
+            self.assign(frame, var, Value::from_array(Array::new(rows.min(1), 0, Vec::new())))?;
+        }
         for c in 0..cols {
             check_interrupt()?;
             let item = match &v {

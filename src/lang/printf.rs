@@ -20,7 +20,13 @@ fn flatten_args(args: &[Value]) -> EvalResult<Vec<Item>> {
     let mut items = Vec::new();
     for a in args {
         match a {
-            v if v.is_string() => items.push(Item::Text(v.to_str("")?)),
+            // A char array is read column by column, as all arrays are.
+            Value::Array(a) if a.class() == super::array::NumClass::Char => items.push(Item::Text(
+                a.re()
+                    .iter()
+                    .map(|&c| char::from_u32(c as u32).unwrap_or('\u{fffd}'))
+                    .collect(),
+            )),
             Value::Cell(c) => {
                 for v in &c.data {
                     items.extend(flatten_args(std::slice::from_ref(v))?);
@@ -74,6 +80,8 @@ struct Spec {
     width: Option<usize>,
     precision: Option<usize>,
     conv: char,
+    /// `%*d`: the width comes from the next argument.
+    star: bool,
 }
 
 enum Piece {
@@ -105,7 +113,11 @@ fn parse_format(fmt: &str) -> Vec<Piece> {
             j += 1;
         }
         let mut width = String::new();
-        while j < chars.len() && chars[j].is_ascii_digit() {
+        let star = chars.get(j) == Some(&'*');
+        if star {
+            j += 1;
+        }
+        while !star && j < chars.len() && chars[j].is_ascii_digit() {
             width.push(chars[j]);
             j += 1;
         }
@@ -131,6 +143,7 @@ fn parse_format(fmt: &str) -> Vec<Piece> {
                 pieces.push(Piece::Spec(Spec {
                     flags,
                     width: width.parse().ok().map(|w: usize| w.min(1024)),
+                    star,
                     precision: precision.map(|p: usize| p.min(100)),
                     conv: c,
                 }));
@@ -279,10 +292,21 @@ fn format_num(x: f64, spec: &Spec) -> String {
                     width: spec.width,
                     precision: spec.precision,
                     conv: 'e',
+                    star: false,
                 };
                 return format_num(x, &alt);
             } else {
-                format!("{}", x as i128)
+                // `%.3d` pads the digits with zeros to the precision.
+                let digits = format!("{}", (x as i128).abs());
+                let digits = match prec {
+                    Some(p) if digits.len() < p => format!("{}{digits}", "0".repeat(p - digits.len())),
+                    _ => digits,
+                };
+                if x < 0.0 {
+                    format!("-{digits}")
+                } else {
+                    digits
+                }
             }
         }
         'f' | 'F' => {
@@ -312,10 +336,14 @@ fn format_num(x: f64, spec: &Spec) -> String {
                 c_exp(x, prec.unwrap_or(6), false)
             } else {
                 let n = x as i128;
-                match spec.conv {
-                    'x' => format!("{n:x}"),
-                    'X' => format!("{n:X}"),
-                    _ => format!("{n:o}"),
+                let alt = spec.flags.contains('#') && n != 0;
+                match (spec.conv, alt) {
+                    ('x', false) => format!("{n:x}"),
+                    ('x', true) => format!("{n:#x}"),
+                    ('X', false) => format!("{n:X}"),
+                    ('X', true) => format!("0X{n:X}"),
+                    (_, false) => format!("{n:o}"),
+                    (_, true) => format!("0{n:o}"),
                 }
             }
         }
@@ -323,8 +351,12 @@ fn format_num(x: f64, spec: &Spec) -> String {
             .map(String::from)
             .unwrap_or_default(),
         's' => {
-            // A number printed with %s is shown in shortest form.
-            let s = c_general(x, 15, false);
+            // A whole number printed with %s is its character (MATLAB and
+            // Octave); any other number is shown in shortest form.
+            let s = match char::from_u32(x as u32) {
+                Some(c) if x.fract() == 0.0 && (0.0..1114112.0).contains(&x) => c.to_string(),
+                _ => c_general(x, 15, false),
+            };
             return pad(s, spec);
         }
         _ => String::new(),
@@ -355,11 +387,31 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
             match p {
                 Piece::Lit(s) => out.push_str(s),
                 Piece::Spec(spec) => {
+                    let starred;
+                    let spec = if spec.star {
+                        // `%*d` reads its width from the arguments first.
+                        let width = match items.get(k) {
+                            Some(Item::Num(w)) if *w >= 0.0 => Some((*w as usize).min(1024)),
+                            _ => None,
+                        };
+                        k += 1;
+                        starred = Spec {
+                            flags: spec.flags.clone(),
+                            width,
+                            precision: spec.precision,
+                            conv: spec.conv,
+                            star: false,
+                        };
+                        &starred
+                    } else {
+                        spec
+                    };
                     // A string meeting a numeric conversion is its character
                     // codes, one element each (`sprintf('%d,', 'ab')` is
                     // `97,98,`), as MATLAB does.
+                    // `%c` takes one character at a time too.
                     if let (Some(Item::Text(t)), false) =
-                        (items.get(k), matches!(spec.conv, 's' | 'c'))
+                        (items.get(k), spec.conv == 's')
                     {
                         let codes: Vec<Item> =
                             t.chars().map(|c| Item::Num(c as u32 as f64)).collect();

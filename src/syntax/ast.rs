@@ -223,6 +223,9 @@ pub enum Stmt {
         name: Spanned<String>,
         /// Its words, as strings.
         words: Vec<Spanned<String>>,
+        /// The whole command as written, for reading it as an expression
+        /// when its name is a variable.
+        source: String,
         /// Whether a result is shown.
         print: bool,
     },

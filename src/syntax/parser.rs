@@ -44,6 +44,23 @@ pub fn parse_program(src: &str) -> Result<Program, SyntaxError> {
     Ok(out)
 }
 
+/// Parse `text`, found at byte `offset` of some source, as one expression;
+/// spans are relative to that source.
+pub fn parse_expression_at(text: &str, offset: usize) -> Result<SExpr, SyntaxError> {
+    // Leading spaces keep the offsets right without rewriting every span.
+    let padded = format!("{}{text}", " ".repeat(offset));
+    super::precheck::check(&padded)?;
+    let mut pairs = Grammar::parse(Rule::expr_only, &padded).map_err(|e| convert_error(&padded, e))?;
+    let whole = pairs
+        .next()
+        .ok_or_else(|| bug(Span::new(offset, offset + text.len())))?;
+    let e = whole
+        .into_inner()
+        .find(|p| p.as_rule() == Rule::expr)
+        .ok_or_else(|| bug(Span::new(offset, offset + text.len())))?;
+    expr(e)
+}
+
 fn span_of(pair: &P) -> Span {
     let s = pair.as_span();
     Span::new(s.start(), s.end())
@@ -108,6 +125,7 @@ fn statement(pair: P) -> Result<SStmt, SyntaxError> {
             }
         }
         Rule::command => {
+            let source = stmt.as_str().to_string();
             let mut it = stmt.into_inner();
             let name = ident(it.next().ok_or_else(|| bug(span))?);
             let words = it
@@ -125,7 +143,12 @@ fn statement(pair: P) -> Result<SStmt, SyntaxError> {
                     Spanned::new(text, sp)
                 })
                 .collect();
-            Stmt::Command { name, words, print }
+            Stmt::Command {
+                name,
+                words,
+                source,
+                print,
+            }
         }
         Rule::if_stmt => {
             let mut arms = Vec::new();

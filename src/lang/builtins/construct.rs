@@ -94,7 +94,7 @@ fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let a = f64_arg(args, 0, "linspace")?;
     let b = f64_arg(args, 1, "linspace")?;
     let n = match args.get(2) {
-        Some(v) => v.to_f64("linspace: n")?.floor().max(1.0),
+        Some(v) => v.to_f64("linspace: n")?.floor().max(0.0),
         None => 100.0,
     };
     if n > super::super::index::MAX_ELEMENTS as f64 {

@@ -24,7 +24,7 @@ pub const BUILTINS: &[Builtin] = &[
     pure("mat2str", 1, 2, "mat2str(A), mat2str(A, digits): text that evaluates to A", mat2str),
     pure("error", 1, VARIADIC, "error(message), error(id, format, args...): raise an error", error),
     pure("warning", 0, VARIADIC, "warning(message), warning off, warning on: print a warning", warning),
-    pure("format", 0, 1, "format short | format long: digits shown", format),
+    pure("format", 0, 2, "format short | format long: digits shown", format),
     pure("tic", 0, 0, "tic: start a stopwatch", tic),
     pure("toc", 0, 1, "toc: seconds since tic", toc),
     pure("clc", 0, 0, "clc: clear the screen (does nothing in scripts)", |_, _, _| Ok(Outputs::None)),
@@ -50,13 +50,17 @@ fn display_fn(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 }
 
 fn format(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-    let which = match args.first() {
-        Some(v) => v.to_str("format")?.to_ascii_lowercase(),
-        None => "short".into(),
-    };
+    // `format long g` arrives as two words.
+    let mut which = String::new();
+    for v in args {
+        which.push_str(&v.to_str("format")?.to_ascii_lowercase());
+    }
+    if which.is_empty() {
+        which.push_str("short");
+    }
     ctx.format = match which.as_str() {
-        "long" | "longg" | "long g" => Format::Long,
-        "short" | "shortg" | "short g" | "compact" | "loose" => Format::Short,
+        "long" | "longg" | "longe" => Format::Long,
+        "short" | "shortg" | "shorte" | "compact" | "loose" => Format::Short,
         other => {
             return Err(invalid(format!(
                 "format: unknown format '{other}' (use short or long)"

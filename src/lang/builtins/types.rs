@@ -8,6 +8,7 @@ use std::rc::Rc;
 use super::super::array::{Array, NumClass};
 use super::super::error::{invalid, type_error, EvalResult};
 use super::super::interp::Ctx;
+use super::super::function::FuncValue;
 use super::super::value::{CellArray, Struct, Value};
 use super::{pure, Builtin, Outputs, VARIADIC};
 
@@ -139,7 +140,12 @@ pub const BUILTINS: &[Builtin] = &[
         1,
         "func2str(f): the text of a function handle",
         |_, a, _| match &a[0] {
-            Value::Func(f) => Ok(Value::str(&f.text()).into()),
+            // A named handle's text is its name without `@` (MATLAB, Octave).
+            Value::Func(f) => Ok(Value::str(match f.as_ref() {
+                FuncValue::Named { name, .. } => name.to_string(),
+                FuncValue::Anon { .. } => f.text(),
+            })
+            .into()),
             _ => Err(type_error("func2str: argument must be a function handle")),
         },
     ),
