@@ -141,11 +141,13 @@ pub const BUILTINS: &[Builtin] = &[
         "func2str(f): the text of a function handle",
         |_, a, _| match &a[0] {
             // A named handle's text is its name without `@` (MATLAB, Octave).
-            Value::Func(f) => Ok(Value::str(match f.as_ref() {
-                FuncValue::Named { name, .. } => name.to_string(),
-                FuncValue::Anon { .. } => f.text(),
-            })
-            .into()),
+            Value::Func(f) => {
+                let text = match f.as_ref() {
+                    FuncValue::Named { name, .. } => name.to_string(),
+                    FuncValue::Anon { .. } => f.text(),
+                };
+                Ok(Value::str(&text).into())
+            }
             _ => Err(type_error("func2str: argument must be a function handle")),
         },
     ),
