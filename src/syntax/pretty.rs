@@ -8,16 +8,16 @@ use super::ast::{Expr, Quote, SExpr, Transpose, UnOp};
 /// Print an expression as code.
 pub fn expr_to_string(e: &SExpr) -> String {
     let mut out = String::new();
-    write_expr(&mut out, e);
+    write_expr(&mut out, e, false);
     out
 }
 
-fn write_list(out: &mut String, items: &[SExpr]) {
+fn write_list(out: &mut String, items: &[SExpr], bracketed: bool) {
     for (k, a) in items.iter().enumerate() {
         if k > 0 {
             out.push_str(", ");
         }
-        write_expr(out, a);
+        write_expr(out, a, bracketed);
     }
 }
 
@@ -26,11 +26,13 @@ fn write_rows(out: &mut String, rows: &[Vec<SExpr>]) {
         if r > 0 {
             out.push_str("; ");
         }
-        write_list(out, row);
+        write_list(out, row, true);
     }
 }
 
-fn write_expr(out: &mut String, e: &SExpr) {
+/// `bracketed`: inside `[]` or `{}`, where Octave writes `f(x)`; outside
+/// them it writes `f (x)`.
+fn write_expr(out: &mut String, e: &SExpr, bracketed: bool) {
     match &e.node {
         Expr::Number(v) => out.push_str(&format_number(*v)),
         Expr::Imag(v) => {
@@ -62,7 +64,7 @@ fn write_expr(out: &mut String, e: &SExpr) {
         }
         Expr::Paren(inner) => {
             out.push('(');
-            write_expr(out, inner);
+            write_expr(out, inner, bracketed);
             out.push(')');
         }
         Expr::Unary(op, inner) => {
@@ -71,62 +73,62 @@ fn write_expr(out: &mut String, e: &SExpr) {
                 UnOp::Plus => '+',
                 UnOp::Not => '~',
             });
-            write_expr(out, inner);
+            write_expr(out, inner, bracketed);
         }
         Expr::Binary(op, a, b) => {
-            write_expr(out, a);
+            write_expr(out, a, bracketed);
             out.push(' ');
             out.push_str(match op.symbol() {
                 "!=" => "~=",
                 s => s,
             });
             out.push(' ');
-            write_expr(out, b);
+            write_expr(out, b, bracketed);
         }
         Expr::Range { start, step, stop } => {
-            write_expr(out, start);
+            write_expr(out, start, bracketed);
             out.push(':');
             if let Some(s) = step {
-                write_expr(out, s);
+                write_expr(out, s, bracketed);
                 out.push(':');
             }
-            write_expr(out, stop);
+            write_expr(out, stop, bracketed);
         }
         Expr::Transpose(t, inner) => {
-            write_expr(out, inner);
+            write_expr(out, inner, bracketed);
             out.push_str(match t {
                 Transpose::Conjugate => "'",
                 Transpose::Plain => ".'",
             });
         }
         Expr::Call(f, args) => {
-            write_expr(out, f);
-            out.push('(');
-            write_list(out, args);
+            write_expr(out, f, bracketed);
+            out.push_str(if bracketed { "(" } else { " (" });
+            write_list(out, args, bracketed);
             out.push(')');
         }
         Expr::CellIndex(f, args) => {
-            write_expr(out, f);
-            out.push('{');
-            write_list(out, args);
+            write_expr(out, f, bracketed);
+            out.push_str(if bracketed { "{" } else { " {" });
+            write_list(out, args, bracketed);
             out.push('}');
         }
         Expr::Field(s, name) => {
-            write_expr(out, s);
+            write_expr(out, s, bracketed);
             out.push('.');
             out.push_str(name);
         }
         Expr::DynField(s, name) => {
-            write_expr(out, s);
+            write_expr(out, s, bracketed);
             out.push_str(".(");
-            write_expr(out, name);
+            write_expr(out, name, bracketed);
             out.push(')');
         }
         Expr::AnonFn { params, body } => {
             out.push_str("@(");
             out.push_str(&params.join(", "));
             out.push_str(") ");
-            write_expr(out, body);
+            write_expr(out, body, bracketed);
         }
         Expr::FuncHandle(name) => {
             out.push('@');

@@ -193,24 +193,20 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     if v.is_string() {
         return Ok(v.clone().into());
     }
+    let a = v.to_array()?;
     if let Some(f) = args.get(1) {
         if f.is_string() {
-            return Ok(Value::str(&format_text(
-                &f.to_str("num2str: format")?,
-                std::slice::from_ref(v),
-            )?)
-            .into());
+            let text = format_text(&f.to_str("num2str: format")?, std::slice::from_ref(v))?;
+            return Ok(Value::str(text.trim()).into());
         }
         let digits = f.to_usize("num2str: precision")?.clamp(1, 17);
-        let a = v.to_array()?;
-        let parts: Vec<String> = a
-            .re()
-            .iter()
-            .map(|&x| c_general(x, digits, false))
-            .collect();
-        return Ok(Value::str(&parts.join("  ")).into());
+        if a.is_scalar() && !a.is_complex() {
+            return Ok(Value::str(&c_general(a.re()[0], digits, false)).into());
+        }
+        // A precision for a matrix: `%{p+7}.{p}g` per column (Octave).
+        let cell = move |x: f64| pad_left(c_general(x, digits, false), digits + 7);
+        return Ok(char_rows(&rows_of(&a, cell)).into());
     }
-    let a = v.to_array()?;
     if a.is_complex() {
         let parts: Vec<String> = (0..a.len())
             .map(|k| {
@@ -224,19 +220,60 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     if a.is_scalar() {
         return Ok(Value::str(&num_scalar(a.re()[0])).into());
     }
-    // Matrices: one line per row, columns right-aligned.
-    let cells: Vec<String> = a.re().iter().map(|&x| num_scalar(x)).collect();
-    let w = cells.iter().map(|s| s.len()).max().unwrap_or(0);
-    let mut lines = Vec::new();
-    for r in 0..a.rows() {
-        let row: Vec<String> = (0..a.cols())
-            .map(|c| format!("{:>w$}", cells[c * a.rows() + r]))
-            .collect();
-        lines.push(row.join("  "));
-    }
-    let _ = NumClass::Char;
-    if lines.len() == 1 {
-        return Ok(Value::str(&lines[0]).into());
+    // Matrices, as Octave's num2str.m lays them out: every column in one
+    // field width from the largest magnitude (integers: its digits + 2,
+    // at least 5 with Inf/NaN about; others `%{d+7}.{d}g` with
+    // d = max(floor(log10 max|x|) + 5, 5)), then the blank columns common
+    // to all rows trimmed.
+    let finite_max = a
+        .re()
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    let magnitude = if finite_max > 0.0 {
+        finite_max.log10().floor() as i64
+    } else {
+        0
+    };
+    let all_int = a.re().iter().all(|x| !x.is_finite() || x.fract() == 0.0);
+    let rows = if all_int {
+        let mut width = (magnitude.max(0) + 1 + 2) as usize;
+        if a.re().iter().any(|x| !x.is_finite()) {
+            width = width.max(5);
+        }
+        rows_of(&a, move |x| pad_left(num_scalar(x), width))
+    } else {
+        let digits = (magnitude + 5).clamp(5, 16) as usize;
+        rows_of(&a, move |x| pad_left(c_general(x, digits, false), digits + 7))
+    };
+    Ok(char_rows(&rows).into())
+}
+
+fn pad_left(s: String, width: usize) -> String {
+    format!("{s:>width$}")
+}
+
+/// Each row of `a` with every element formatted by `cell`, then the blank
+/// columns common to all rows removed from both ends (`strtrim` of a char
+/// matrix).
+fn rows_of(a: &super::super::array::Array, cell: impl Fn(f64) -> String) -> Vec<String> {
+    let lines: Vec<String> = (0..a.rows())
+        .map(|r| (0..a.cols()).map(|c| cell(a.at(r, c))).collect())
+        .collect();
+    let lead = lines
+        .iter()
+        .map(|l| l.len() - l.trim_start().len())
+        .min()
+        .unwrap_or(0);
+    let lines: Vec<String> = lines.iter().map(|l| l[lead..].to_string()).collect();
+    let width = lines.iter().map(|l| l.trim_end().len()).max().unwrap_or(0);
+    lines.into_iter().map(|l| l[..width.min(l.len())].to_string()).collect()
+}
+
+/// Rows of text as a char matrix (one row: a char row vector).
+fn char_rows(lines: &[String]) -> Value {
+    if let [one] = lines {
+        return Value::str(one);
     }
     let width = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0);
     let mut data = vec![32.0; lines.len() * width];
@@ -245,8 +282,9 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
             data[c * lines.len() + r] = ch as u32 as f64;
         }
     }
-    let arr = super::super::array::Array::new(lines.len(), width, data).with_class(NumClass::Char);
-    Ok(Value::from_array(arr).into())
+    Value::from_array(
+        super::super::array::Array::new(lines.len(), width, data).with_class(NumClass::Char),
+    )
 }
 
 /// num2str of one real number: integers exactly, others with
@@ -277,6 +315,9 @@ fn mat2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         return Ok(Value::str(&format!("'{}'", v.to_str("")?.replace('\'', "''"))).into());
     }
     let a = v.to_array()?;
+    if a.is_empty() {
+        return Ok(Value::str("[]").into());
+    }
     let logical = a.class() == NumClass::Logical;
     let one = |k: usize| -> String {
         let c = a.get_c(k);
