@@ -185,6 +185,14 @@ pub enum Node {
     },
     /// A bare `:` subscript.
     Colon,
+    /// `exist('x', ...)` where `x` names a variable of this scope: 1 when
+    /// it is set, else what the builtin says.
+    Exist {
+        /// The variable.
+        slot: Slot,
+        /// The builtin call.
+        call: Box<Node>,
+    },
     /// A real-scalar fast form of `slow` (see `scalar`), tried first.
     Scalar {
         /// The fast form.
@@ -213,7 +221,7 @@ impl Node {
             | Node::CellLit { span, .. }
             | Node::Transpose { span, .. }
             | Node::End { span, .. } => Some(*span),
-            Node::Scalar { slow, .. } => slow.span(),
+            Node::Scalar { slow, .. } | Node::Exist { call: slow, .. } => slow.span(),
             _ => None,
         }
     }

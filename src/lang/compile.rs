@@ -502,6 +502,25 @@ impl<'a> Compiler<'a> {
 
     fn call(&mut self, base: &SExpr, args: &[SExpr], span: Span) -> EvalResult<Node> {
         if let Expr::Ident(name) = &base.node {
+            // `exist('x')` must see this scope's variables, which only the
+            // compiler can name.
+            if name == "exist" && self.scope.get(name).is_none() {
+                if let Some(Expr::Str(var, _)) = args.first().map(|a| &a.node) {
+                    let slot = self.scope.get(var);
+                    let call = Node::Call {
+                        callee: (self.resolve)(name),
+                        args: self.call_args(args)?,
+                        span,
+                    };
+                    if let Some(slot) = slot {
+                        return Ok(Node::Exist {
+                            slot,
+                            call: Box::new(call),
+                        });
+                    }
+                    return Ok(call);
+                }
+            }
             if self.scope.globals.contains(name) {
                 let b = self
                     .var_node(name, base.span)

@@ -403,6 +403,10 @@ impl Interp {
                 Ok(Value::Num(v as f64))
             }
             Node::Colon => Ok(Value::str(":")),
+            Node::Exist { slot, call } => match frame[*slot] {
+                Some(_) => Ok(Value::Num(1.0)),
+                None => self.eval(frame, call),
+            },
             Node::Call { .. } | Node::Index { .. } | Node::CellIndex { .. } => {
                 let span = node.span();
                 self.eval_multi(frame, node, 1)?

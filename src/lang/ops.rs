@@ -420,8 +420,19 @@ pub fn solve(a: &Array, b: &Array) -> EvalResult<Array> {
     }
     let (ma, mb) = (to_rmat(a), to_rmat(b));
     let x = if a.rows() == a.cols() {
-        match ma.clone().lu().solve(&mb) {
-            Some(x) if x.iter().all(|v| v.is_finite()) => Some(x),
+        let lu = ma.clone().lu();
+        match lu.solve(&mb) {
+            Some(x) if x.iter().all(|v| v.is_finite()) => {
+                // One step of iterative refinement (Wilkinson): the residual
+                // in working precision corrects the last bits, so exactly
+                // representable solutions (`[1 2; 3 4] / [5 6; 7 8]`) come
+                // out exact, as students expect.
+                let r = &mb - &ma * &x;
+                match lu.solve(&r) {
+                    Some(dx) if dx.iter().all(|v| v.is_finite()) => Some(x + dx),
+                    _ => Some(x),
+                }
+            }
             _ => {
                 // Singular: MATLAB warns and returns Inf/NaN; we say so.
                 return Err(singular_error().into());
