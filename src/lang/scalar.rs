@@ -202,19 +202,19 @@ fn compile(e: &Scalar, depth: usize) -> Option<Eval> {
             Rc::new(move |f| element(f, array, index(f)?))
         }
         Scalar::Neg(a) => {
-            let a = compile(a, depth + 1)?;
-            Rc::new(move |f| Some(-a(f)?))
+            let a = operand(a, depth + 1)?;
+            Rc::new(move |f| Some(-a.eval(f)?))
         }
         Scalar::Bin(op, a, b) => {
-            let a = compile(a, depth + 1)?;
-            let b = compile(b, depth + 1)?;
+            let a = operand(a, depth + 1)?;
+            let b = operand(b, depth + 1)?;
             match op {
-                ScalarOp::Add => Rc::new(move |f| Some(a(f)? + b(f)?)),
-                ScalarOp::Sub => Rc::new(move |f| Some(a(f)? - b(f)?)),
-                ScalarOp::Mul => Rc::new(move |f| Some(a(f)? * b(f)?)),
-                ScalarOp::Div => Rc::new(move |f| Some(a(f)? / b(f)?)),
+                ScalarOp::Add => Rc::new(move |f| Some(a.eval(f)? + b.eval(f)?)),
+                ScalarOp::Sub => Rc::new(move |f| Some(a.eval(f)? - b.eval(f)?)),
+                ScalarOp::Mul => Rc::new(move |f| Some(a.eval(f)? * b.eval(f)?)),
+                ScalarOp::Div => Rc::new(move |f| Some(a.eval(f)? / b.eval(f)?)),
                 ScalarOp::Pow => Rc::new(move |f| {
-                    let (x, y) = (a(f)?, b(f)?);
+                    let (x, y) = (a.eval(f)?, b.eval(f)?);
                     // A negative base to a fractional power is complex.
                     if x < 0.0 && y.is_finite() && (y as i64) as f64 != y {
                         return None;
@@ -223,6 +223,49 @@ fn compile(e: &Scalar, depth: usize) -> Option<Eval> {
                 }),
             }
         }
+    })
+}
+
+/// An operand of an operator: leaves are evaluated in place, without a
+/// call through a closure (most operands of `h*(T(i-1) + Y(i-1))` are
+/// leaves).
+enum Operand {
+    Const(f64),
+    Slot(Slot),
+    ElemOffset { array: Slot, index: Slot, offset: f64 },
+    Node(Eval),
+}
+
+impl Operand {
+    #[inline(always)]
+    fn eval(&self, f: &[Option<Value>]) -> Option<f64> {
+        match self {
+            Operand::Const(v) => Some(*v),
+            Operand::Slot(s) => slot_f64(f, *s),
+            Operand::ElemOffset {
+                array,
+                index,
+                offset,
+            } => element(f, *array, slot_f64(f, *index)? + offset),
+            Operand::Node(e) => e(f),
+        }
+    }
+}
+
+fn operand(e: &Scalar, depth: usize) -> Option<Operand> {
+    Some(match e {
+        Scalar::Const(v) => Operand::Const(*v),
+        Scalar::Slot(s) => Operand::Slot(*s),
+        Scalar::ElemOffset {
+            array,
+            index,
+            offset,
+        } => Operand::ElemOffset {
+            array: *array,
+            index: *index,
+            offset: *offset,
+        },
+        other => Operand::Node(compile(other, depth)?),
     })
 }
 
