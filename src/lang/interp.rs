@@ -337,8 +337,18 @@ impl Interp {
                     self.delete(frame, target).map_err(|e| e.at(*span))?;
                 } else {
                     let v = self.eval(frame, value)?;
-                    self.assign(frame, target, v)
-                        .map_err(|e| e.at(target.span))?;
+                    // A scalar computed the general way (`h*feval(f, t, y)`)
+                    // can still be stored in place.
+                    let stored = match (&v, &target.fast_index, &target.store) {
+                        (Value::Num(x), Some(index), Store::Slot(slot)) => {
+                            scalar::eval(frame, index).is_some_and(|k| store_element(frame, *slot, k, *x))
+                        }
+                        _ => false,
+                    };
+                    if !stored {
+                        self.assign(frame, target, v)
+                            .map_err(|e| e.at(target.span))?;
+                    }
                 }
                 if *print {
                     self.show_target(frame, target);
