@@ -39,6 +39,16 @@ impl Report for Error {
 
 /// Parse and run `src` in `interp`.
 pub fn run_source(interp: &mut Interp, src: &str) -> Result<(), Error> {
+    // Editors on Windows may start a file with a byte-order mark; it is not
+    // code. Replaced by a space so that offsets (and carets) stay right.
+    let cleaned;
+    let src = match src.strip_prefix('\u{feff}') {
+        Some(rest) => {
+            cleaned = format!("   {rest}");
+            cleaned.as_str()
+        }
+        None => src,
+    };
     let program = parse_program(src)?;
     interp.run_program(&program)?;
     Ok(())
