@@ -90,6 +90,18 @@ fn deep_nesting_is_refused_cleanly() {
 }
 
 #[test]
+fn deeply_nested_blocks_are_refused_cleanly() {
+    let deep = format!("{}{}", "if 1\n".repeat(100_000), "end\n".repeat(100_000));
+    let (code, _, err) = odelab(&[], &deep);
+    assert_eq!(code, 1);
+    assert!(err.contains("blocks nested too deeply"), "{err}");
+    let ok = format!("{}x = 1;\n{}disp(x)\n", "if 1\n".repeat(200), "end\n".repeat(200));
+    let (code, out, err) = odelab(&[], &ok);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out, "1\n");
+}
+
+#[test]
 fn long_sums_do_not_overflow_the_stack() {
     let sum = format!("disp({})", vec!["1"; 1500].join("+"));
     let (code, out, err) = odelab(&["-e", &sum], "");

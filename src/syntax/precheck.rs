@@ -22,6 +22,7 @@ pub fn check(src: &str) -> Result<(), SyntaxError> {
     let lines = LineIndex::new(src);
     let mut stack: Vec<(u8, usize)> = Vec::new();
     let mut operator_run = 0usize;
+    let mut blocks = 0usize;
     let mut i = 0;
     let mut prev: u8 = b'\n'; // last significant byte, for quote/transpose
     let mut prev_adjacent = false; // whether `prev` touches the current byte
@@ -112,6 +113,37 @@ pub fn check(src: &str) -> Result<(), SyntaxError> {
                 }
             }
             b' ' | b'\t' | b'\r' => {}
+            c if c.is_ascii_alphabetic() && !(prev_adjacent && is_word(prev)) => {
+                // A word: block keywords open and `end` closes (outside
+                // brackets, where `end` is an index).
+                let start = i;
+                while i < bytes.len() && is_word(bytes[i]) {
+                    i += 1;
+                }
+                match &src[start..i] {
+                    "if" | "for" | "parfor" | "while" | "switch" | "try" | "function" => {
+                        blocks += 1;
+                        if blocks > MAX_NESTING {
+                            return Err(SyntaxError::new(
+                                format!("blocks nested too deeply: more than {MAX_NESTING} levels"),
+                                Span::new(start, i),
+                            ));
+                        }
+                    }
+                    "end" | "endif" | "endfor" | "endwhile" | "endswitch" | "endfunction"
+                    | "end_try_catch"
+                        if stack.is_empty() =>
+                    {
+                        blocks = blocks.saturating_sub(1);
+                    }
+                    _ => {}
+                }
+                operator_run = 0;
+                line_start = false;
+                prev = bytes[i - 1];
+                prev_adjacent = true;
+                continue;
+            }
             _ => operator_run = 0,
         }
         if c == b'\n' {
@@ -137,6 +169,10 @@ pub fn check(src: &str) -> Result<(), SyntaxError> {
         ));
     }
     Ok(())
+}
+
+fn is_word(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_'
 }
 
 fn is_transposable(prev: u8) -> bool {
