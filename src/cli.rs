@@ -27,7 +27,12 @@ pub const EXIT_USAGE: u8 = 2;
 )]
 struct Cli {
     /// Run CODE and print like the REPL.
-    #[arg(short = 'e', long = "eval", value_name = "CODE", allow_hyphen_values = true)]
+    #[arg(
+        short = 'e',
+        long = "eval",
+        value_name = "CODE",
+        allow_hyphen_values = true
+    )]
     eval: Option<String>,
     #[command(subcommand)]
     command: Option<Command>,

@@ -95,7 +95,11 @@ fn deeply_nested_blocks_are_refused_cleanly() {
     let (code, _, err) = odelab(&[], &deep);
     assert_eq!(code, 1);
     assert!(err.contains("blocks nested too deeply"), "{err}");
-    let ok = format!("{}x = 1;\n{}disp(x)\n", "if 1\n".repeat(200), "end\n".repeat(200));
+    let ok = format!(
+        "{}x = 1;\n{}disp(x)\n",
+        "if 1\n".repeat(200),
+        "end\n".repeat(200)
+    );
     let (code, out, err) = odelab(&[], &ok);
     assert_eq!(code, 0, "{err}");
     assert_eq!(out, "1\n");

@@ -386,7 +386,10 @@ fn ranges_end_where_octave_ends_them() {
         "99999.999999999985 100000 99999\n1\n0 0.10000000000000001 0.20000000000000001 0.29999999999999999 \n1 1.2 1.3999999999999999 1.6000000000000001 1.8 2 \n",
     );
     // The Euler loop with h = 1e-5 indexes Y(i) for every i of 2:1/h.
-    check("h = 1e-5; n = 1/h; Y(1) = 6; for i = 2:n; Y(i) = Y(i-1); end; disp(numel(Y))", "100000\n");
+    check(
+        "h = 1e-5; n = 1/h; Y(1) = 6; for i = 2:n; Y(i) = Y(i-1); end; disp(numel(Y))",
+        "100000\n",
+    );
     check("disp(10:-3:1)", "   10    7    4    1\n");
     check("disp(numel(1:0))", "0\n");
 }

@@ -1038,6 +1038,9 @@ fn operators_and_precedence() {
             (r#"x = [1 2]; x .* x"#, "ans =\n\n   1   4\n\n"),
             (r#"x = 5; x - 1"#, "ans = 4\n"),
             (r#"x = 5; x / 2"#, "ans = 2.5000\n"),
+            (r#"power(2, 3)"#, "ans = 8\n"),
+            (r#"times(2, 3)"#, "ans = 6\n"),
+            (r#"plus(1, 2)"#, "ans = 3\n"),
         ],
     );
 }
@@ -1212,6 +1215,7 @@ fn anonymous_functions_cellfun_arrayfun() {
             (r#"a = 1; b = 2; f = @(x) a*x + b; f(3)"#, "ans = 5\n"),
             (r#"cellfun(@sum, {[1 2], [3 4]})"#, "ans =\n\n   3   7\n\n"),
             (r#"c = cellfun(@(x) [x x], {1, 2}, 'UniformOutput', false)"#, "c =\n{\n  [1,1] =\n\n     1   1\n\n  [1,2] =\n\n     2   2\n\n}\n\n"),
+            (r#"f = @plus; f(1, 2)"#, "ans = 3\n"),
         ],
     );
 }
@@ -1277,6 +1281,9 @@ fn structs_and_cells() {
             (r#"c = {1 2 3}"#, "c =\n{\n  [1,1] = 1\n  [1,2] = 2\n  [1,3] = 3\n}\n\n"),
             (r#"s.a = 1; s.b = 2; s.a + s.b"#, "ans = 3\n"),
             (r#"x = {}; x(2) = {5}"#, "x =\n{\n  [1,1] = [](0x0)\n  [1,2] = 5\n}\n\n"),
+            (r#"s.x = 1; s.y = 'a'; struct2cell(s)"#, "ans =\n{\n  [1,1] = 1\n  [2,1] = a\n}\n\n"),
+            (r#"s.a = 1; t = setfield(s, 'b', 2)"#, "t =\n\n  scalar structure containing the fields:\n\n    a = 1\n    b = 2\n\n"),
+            (r#"s.a.b = 1; getfield(s, 'a')"#, "ans =\n\n  scalar structure containing the fields:\n\n    b = 1\n\n"),
         ],
     );
 }
@@ -1351,6 +1358,31 @@ fn strings_and_predicates() {
             (r#"clear x; exist('x')"#, "ans = 0\n"),
             (r#"strcmp('abc', 'abcd')"#, "ans = 0\n"),
             (r#"num2str('x') == 'x'"#, "ans = 1\n"),
+            (r#"strrep('hello', 'l', 'L')"#, "ans = heLLo\n"),
+            (
+                r#"strsplit('a,b', ',')"#,
+                "ans =\n{\n  [1,1] = a\n  [1,2] = b\n}\n\n",
+            ),
+            (r#"fliplr('abc')"#, "ans = cba\n"),
+            (r#"str2double('3.5')"#, "ans = 3.5000\n"),
+            (r#"str2num('[1 2]')"#, "ans =\n\n   1   2\n\n"),
+            (r#"int2str(2.7)"#, "ans = 3\n"),
+            (r#"isspace('a b')"#, "ans =\n\n  0  1  0\n\n"),
+            (r#"strjoin({'a', 'b'}, ', ')"#, "ans = a, b\n"),
+            (r#"regexprep('abc', 'b', 'X')"#, "ans = aXc\n"),
+            (r#"blanks(3)"#, "ans =    \n"),
+            (r#"strcmp('abc', {'abc', 'x'})"#, "ans =\n\n  1  0\n\n"),
+            (
+                r#"upper({'ab', 'c'})"#,
+                "ans =\n{\n  [1,1] = AB\n  [1,2] = C\n}\n\n",
+            ),
+            (r#"strcat({'a'}, 'b')"#, "ans =\n{\n  [1,1] = ab\n}\n\n"),
+            (r#"strcmp({'a', 'b'}, {'a', 'c'})"#, "ans =\n\n  1  0\n\n"),
+            (r#"lower({'AB'})"#, "ans =\n{\n  [1,1] = ab\n}\n\n"),
+            (
+                r#"sort({'b', 'a'})"#,
+                "ans =\n{\n  [1,1] = a\n  [1,2] = b\n}\n\n",
+            ),
         ],
     );
 }
@@ -1491,6 +1523,9 @@ fn reductions() {
             (r#"sum([0.1 0.2 0.3])"#, "ans = 0.6000\n"),
             (r#"cumprod([1 2; 3 4])"#, "ans =\n\n   1   2\n   3   8\n\n"),
             (r#"diff([1; 4; 9])"#, "ans =\n\n   3\n   5\n\n"),
+            (r#"median([3 1 2])"#, "ans = 2\n"),
+            (r#"std([1 2 3 4])"#, "ans = 1.2910\n"),
+            (r#"var([1 2 3 4])"#, "ans = 1.6667\n"),
         ],
     );
 }
@@ -1590,6 +1625,8 @@ fn linear_algebra_and_polynomials() {
             (r#"K = [2 -1; -1 2]; M = eye(2); M \ K"#, "ans =\n\n   2  -1\n  -1   2\n\n"),
             (r#"poly([2 3])"#, "ans =\n\n   1  -5   6\n\n"),
             (r#"polyval(poly([1 2 3]), 4)"#, "ans = 6\n"),
+            (r#"A = magic(3)"#, "A =\n\n   8   1   6\n   3   5   7\n   4   9   2\n\n"),
+            (r#"p = polyfit(0:3, [1 3 5 7], 1); fprintf('%.6f\n', p)"#, "2.000000\n1.000000\n"),
         ],
     );
 }
@@ -1957,32 +1994,10 @@ fn errors_exit_with_status_1() {
 ///   `x = uint8(200)`
 ///   `disp(int32(5))`
 ///   `fprintf('%d\n', int8(5))`
-///   `A = magic(3)`
-///   `f = @plus; f(1, 2)`
-///   `s.x = 1; s.y = 'a'; struct2cell(s)`
-///   `s.a = 1; t = setfield(s, 'b', 2)`
-///   `s.a.b = 1; getfield(s, 'a')`
-///   `strrep('hello', 'l', 'L')`
-///   `strsplit('a,b', ',')`
-///   `fliplr('abc')`
-///   `str2double('3.5')`
-///   `str2num('[1 2]')`
-///   `int2str(2.7)`
-///   `isspace('a b')`
-///   `strjoin({'a', 'b'}, ', ')`
-///   `regexprep('abc', 'b', 'X')`
-///   `blanks(3)`
-///   `median([3 1 2])`
-///   `std([1 2 3 4])`
-///   `var([1 2 3 4])`
-///   `p = polyfit(0:3, [1 3 5 7], 1); fprintf('%.6f\n', p)`
 ///   `null([1 1])`
 ///   `abs(int8(-5))`
 ///   `nthroot(27, 3)`
 ///   `intmax`
-///   `power(2, 3)`
-///   `times(2, 3)`
-///   `plus(1, 2)`
 /// - cellfun over a 2-D cell array fails (concatenation error) instead of returning a same-shaped array:
 ///   `cellfun(@numel, {1:3, 'ab'; {}, 1})`
 /// - Anonymous function with varargin `@(varargin) ...` rejects arguments (Too many input arguments):
@@ -1995,13 +2010,6 @@ fn errors_exit_with_status_1() {
 ///   `c = {1, 2}; c{:}`
 /// - exist('x', 'var') returns 0 for an existing variable:
 ///   `x = 1; exist('x', 'var')`
-/// - String functions on cell arrays of strings: strcmp with a cell returns a scalar 0; upper/lower/strcat/sort reject cells:
-///   `strcmp('abc', {'abc', 'x'})`
-///   `upper({'ab', 'c'})`
-///   `strcat({'a'}, 'b')`
-///   `strcmp({'a', 'b'}, {'a', 'c'})`
-///   `lower({'AB'})`
-///   `sort({'b', 'a'})`
 /// - A bare expression ending in `;` does not set `ans` (`3; ans + 1` fails):
 ///   `3; ans + 1`
 /// - `for i = 1:0` leaves the loop variable unchanged; Octave (and MATLAB) set it to the empty range `[](1x0)`:
@@ -2122,32 +2130,10 @@ fn known_differences() {
             (r#"x = uint8(200)"#, "x = 200\n"),
             (r#"disp(int32(5))"#, "5\n"),
             (r#"fprintf('%d\n', int8(5))"#, "5\n"),
-            (r#"A = magic(3)"#, "A =\n\n   8   1   6\n   3   5   7\n   4   9   2\n\n"),
-            (r#"f = @plus; f(1, 2)"#, "ans = 3\n"),
-            (r#"s.x = 1; s.y = 'a'; struct2cell(s)"#, "ans =\n{\n  [1,1] = 1\n  [2,1] = a\n}\n\n"),
-            (r#"s.a = 1; t = setfield(s, 'b', 2)"#, "t =\n\n  scalar structure containing the fields:\n\n    a = 1\n    b = 2\n\n"),
-            (r#"s.a.b = 1; getfield(s, 'a')"#, "ans =\n\n  scalar structure containing the fields:\n\n    b = 1\n\n"),
-            (r#"strrep('hello', 'l', 'L')"#, "ans = heLLo\n"),
-            (r#"strsplit('a,b', ',')"#, "ans =\n{\n  [1,1] = a\n  [1,2] = b\n}\n\n"),
-            (r#"fliplr('abc')"#, "ans = cba\n"),
-            (r#"str2double('3.5')"#, "ans = 3.5000\n"),
-            (r#"str2num('[1 2]')"#, "ans =\n\n   1   2\n\n"),
-            (r#"int2str(2.7)"#, "ans = 3\n"),
-            (r#"isspace('a b')"#, "ans =\n\n  0  1  0\n\n"),
-            (r#"strjoin({'a', 'b'}, ', ')"#, "ans = a, b\n"),
-            (r#"regexprep('abc', 'b', 'X')"#, "ans = aXc\n"),
-            (r#"blanks(3)"#, "ans =    \n"),
-            (r#"median([3 1 2])"#, "ans = 2\n"),
-            (r#"std([1 2 3 4])"#, "ans = 1.2910\n"),
-            (r#"var([1 2 3 4])"#, "ans = 1.6667\n"),
-            (r#"p = polyfit(0:3, [1 3 5 7], 1); fprintf('%.6f\n', p)"#, "2.000000\n1.000000\n"),
             (r#"null([1 1])"#, "ans =\n\n  -0.7071\n   0.7071\n\n"),
             (r#"abs(int8(-5))"#, "ans = 5\n"),
             (r#"nthroot(27, 3)"#, "ans = 3.0000\n"),
             (r#"intmax"#, "ans = 2147483647\n"),
-            (r#"power(2, 3)"#, "ans = 8\n"),
-            (r#"times(2, 3)"#, "ans = 6\n"),
-            (r#"plus(1, 2)"#, "ans = 3\n"),
             // cellfun2d
             (r#"cellfun(@numel, {1:3, 'ab'; {}, 1})"#, "ans =\n\n   3   2\n   0   1\n\n"),
             // varargin_anon
@@ -2160,13 +2146,6 @@ fn known_differences() {
             (r#"c = {1, 2}; c{:}"#, "ans = 1\nans = 2\n"),
             // exist_var
             (r#"x = 1; exist('x', 'var')"#, "ans = 1\n"),
-            // cellstr
-            (r#"strcmp('abc', {'abc', 'x'})"#, "ans =\n\n  1  0\n\n"),
-            (r#"upper({'ab', 'c'})"#, "ans =\n{\n  [1,1] = AB\n  [1,2] = C\n}\n\n"),
-            (r#"strcat({'a'}, 'b')"#, "ans =\n{\n  [1,1] = ab\n}\n\n"),
-            (r#"strcmp({'a', 'b'}, {'a', 'c'})"#, "ans =\n\n  1  0\n\n"),
-            (r#"lower({'AB'})"#, "ans =\n{\n  [1,1] = ab\n}\n\n"),
-            (r#"sort({'b', 'a'})"#, "ans =\n{\n  [1,1] = a\n  [1,2] = b\n}\n\n"),
             // ans_semicolon
             (r#"3; ans + 1"#, "ans = 4\n"),
             // for_empty

@@ -18,9 +18,16 @@ mod elementary;
 mod functional;
 mod graphics;
 mod io;
+mod lanes;
 mod linalg;
+mod operators;
 mod polynomial;
 mod reduce;
+mod regex;
+mod search;
+mod stats;
+mod strconv;
+mod strings;
 mod types;
 
 /// What a call returns.
@@ -143,6 +150,11 @@ fn table() -> &'static Table {
             polynomial::BUILTINS,
             io::BUILTINS,
             types::BUILTINS,
+            strings::BUILTINS,
+            strconv::BUILTINS,
+            search::BUILTINS,
+            stats::BUILTINS,
+            operators::BUILTINS,
             functional::BUILTINS,
             graphics::BUILTINS,
         ] {

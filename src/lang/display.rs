@@ -405,7 +405,11 @@ fn struct_body(s: &Struct, fmt: Format, depth: usize) -> String {
             }
             // Octave prints an anonymous function's text at column 0.
             Value::Func(f) if matches!(f.as_ref(), super::function::FuncValue::Anon { .. }) => {
-                out.push_str(&format!("{}{name} =\n\n{}\n\n", " ".repeat(depth), f.text()));
+                out.push_str(&format!(
+                    "{}{name} =\n\n{}\n\n",
+                    " ".repeat(depth),
+                    f.text()
+                ));
             }
             _ => {
                 let shown = display(name, v, fmt);

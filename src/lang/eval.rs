@@ -608,7 +608,9 @@ impl Interp {
     }
 
     pub(super) fn output_name(&self, f: &UserFunction, k: usize) -> String {
-        f.output_names.get(k).map_or_else(|| format!("output {}", k + 1), |n| n.to_string())
+        f.output_names
+            .get(k)
+            .map_or_else(|| format!("output {}", k + 1), |n| n.to_string())
     }
 
     /// `nargin` of the innermost call.

@@ -246,7 +246,11 @@ impl Interp {
             name: Rc::from(f.name.node.as_str()),
             params,
             varargin,
-            output_names: f.outputs.iter().map(|o| Rc::from(o.node.as_str())).collect(),
+            output_names: f
+                .outputs
+                .iter()
+                .map(|o| Rc::from(o.node.as_str()))
+                .collect(),
             outputs,
             varargout,
             n_slots: scope.len(),
@@ -341,7 +345,8 @@ impl Interp {
                     // can still be stored in place.
                     let stored = match (&v, &target.fast_index, &target.store) {
                         (Value::Num(x), Some(index), Store::Slot(slot)) => {
-                            scalar::eval(frame, index).is_some_and(|k| store_element(frame, *slot, k, *x))
+                            scalar::eval(frame, index)
+                                .is_some_and(|k| store_element(frame, *slot, k, *x))
                         }
                         _ => false,
                     };
@@ -543,7 +548,11 @@ impl Interp {
         let v = self.eval(frame, values)?;
         let (rows, cols) = v.size();
         if cols == 0 || rows == 0 {
-            self.assign(frame, var, Value::from_array(Array::new(rows.min(1), 0, Vec::new())))?;
+            self.assign(
+                frame,
+                var,
+                Value::from_array(Array::new(rows.min(1), 0, Vec::new())),
+            )?;
         }
         for c in 0..cols {
             check_interrupt()?;

@@ -299,7 +299,9 @@ fn format_num(x: f64, spec: &Spec) -> String {
                 // `%.3d` pads the digits with zeros to the precision.
                 let digits = format!("{}", (x as i128).abs());
                 let digits = match prec {
-                    Some(p) if digits.len() < p => format!("{}{digits}", "0".repeat(p - digits.len())),
+                    Some(p) if digits.len() < p => {
+                        format!("{}{digits}", "0".repeat(p - digits.len()))
+                    }
                     _ => digits,
                 };
                 if x < 0.0 {
@@ -410,9 +412,7 @@ pub fn format_text(fmt: &str, args: &[Value]) -> EvalResult<String> {
                     // codes, one element each (`sprintf('%d,', 'ab')` is
                     // `97,98,`), as MATLAB does.
                     // `%c` takes one character at a time too.
-                    if let (Some(Item::Text(t)), false) =
-                        (items.get(k), spec.conv == 's')
-                    {
+                    if let (Some(Item::Text(t)), false) = (items.get(k), spec.conv == 's') {
                         let codes: Vec<Item> =
                             t.chars().map(|c| Item::Num(c as u32 as f64)).collect();
                         items.splice(k..=k, codes);

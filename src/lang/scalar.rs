@@ -232,7 +232,11 @@ fn compile(e: &Scalar, depth: usize) -> Option<Eval> {
 enum Operand {
     Const(f64),
     Slot(Slot),
-    ElemOffset { array: Slot, index: Slot, offset: f64 },
+    ElemOffset {
+        array: Slot,
+        index: Slot,
+        offset: f64,
+    },
     Node(Eval),
 }
 

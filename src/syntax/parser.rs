@@ -50,7 +50,8 @@ pub fn parse_expression_at(text: &str, offset: usize) -> Result<SExpr, SyntaxErr
     // Leading spaces keep the offsets right without rewriting every span.
     let padded = format!("{}{text}", " ".repeat(offset));
     super::precheck::check(&padded)?;
-    let mut pairs = Grammar::parse(Rule::expr_only, &padded).map_err(|e| convert_error(&padded, e))?;
+    let mut pairs =
+        Grammar::parse(Rule::expr_only, &padded).map_err(|e| convert_error(&padded, e))?;
     let whole = pairs
         .next()
         .ok_or_else(|| bug(Span::new(offset, offset + text.len())))?;

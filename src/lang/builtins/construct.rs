@@ -1,7 +1,9 @@
 //! Builtins that make arrays and constants: `zeros`, `ones`, `eye`,
-//! `linspace`, `rand`, `repmat`, `reshape`, `pi`, `Inf`, `i`, ...
+//! `linspace`, `rand`, `repmat`, `reshape`, `fliplr`, `magic`, `pi`,
+//! `Inf`, `i`, ...
 //!
-//! Owns: construction. Random numbers come from a seedable xorshift64*
+//! Owns: construction, and rearranging elements (`repmat`, `reshape`,
+//! `flip`). Random numbers come from a seedable xorshift64*
 //! generator (`rng(seed)`); they are reproducible, not MATLAB's stream.
 
 use std::rc::Rc;
@@ -26,6 +28,10 @@ pub const BUILTINS: &[Builtin] = &[
     pure("rng", 0, 2, "rng(seed): seed the random number generator", rng),
     pure("repmat", 2, 3, "repmat(A, m, n): tile A m-by-n times", repmat),
     pure("reshape", 2, VARIADIC, "reshape(A, r, c): the same elements in another shape (column-major)", reshape),
+    pure("fliplr", 1, 1, "fliplr(A): A with its columns in reverse order", |_, a, _| flip(&a[0], 2)),
+    pure("flipud", 1, 1, "flipud(A): A with its rows in reverse order", |_, a, _| flip(&a[0], 1)),
+    pure("flip", 1, 2, "flip(A), flip(A, dim): A reversed along the first non-singleton dimension (or dim)", flip_fn),
+    pure("magic", 1, 1, "magic(n): an n-by-n magic square (MATLAB's construction; equal row, column and diagonal sums for n >= 3)", magic),
     pure("pi", 0, 0, "pi: 3.14159...", |_, _, _| {
         Ok(Value::Num(std::f64::consts::PI).into())
     }),
@@ -314,4 +320,142 @@ fn colon(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         .collect();
     let _ = NumClass::Double;
     Ok(Value::row(data).into())
+}
+
+/// The array (or cell) with the order of its rows (dim 1) or columns
+/// (dim 2) reversed; other dimensions leave it as it is.
+fn flip(v: &Value, dim: usize) -> EvalResult<Outputs> {
+    let (r, c) = v.size();
+    let source = |k: usize| {
+        let (i, j) = (k % r.max(1), k / r.max(1));
+        match dim {
+            1 => j * r + (r - 1 - i),
+            2 => (c - 1 - j) * r + i,
+            _ => k,
+        }
+    };
+    match v {
+        Value::Cell(cell) => {
+            let data = (0..cell.data.len())
+                .map(|k| cell.data[source(k)].clone())
+                .collect();
+            Ok(Value::Cell(Rc::new(CellArray {
+                rows: r,
+                cols: c,
+                data,
+            }))
+            .into())
+        }
+        Value::Struct(_) | Value::Func(_) => Ok(v.clone().into()),
+        _ => {
+            let a = v.to_array()?;
+            let pick = |d: &[f64]| (0..d.len()).map(|k| d[source(k)]).collect::<Vec<_>>();
+            let out = match a.im() {
+                Some(im) => Array::complex(r, c, pick(a.re()), pick(im)),
+                None => Array::new(r, c, pick(a.re())),
+            };
+            Ok(Value::from_array(out.with_class(a.class())).into())
+        }
+    }
+}
+
+fn flip_fn(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let dim = match args.get(1) {
+        Some(d) => match d.to_usize("flip: dimension")? {
+            0 => return Err(invalid("flip: dimension must be a positive integer")),
+            d => d,
+        },
+        // The first non-singleton dimension.
+        None => usize::from(args[0].size().0 == 1) + 1,
+    };
+    flip(&args[0], dim)
+}
+
+/// MATLAB's magic squares: the siamese method for odd n, the
+/// complement-the-diagonals method for n divisible by 4, and LUX-style
+/// quadrants of magic(n/2) for the other even n. magic(2) is [4 3; 1 2],
+/// which is not magic: no 2-by-2 magic square exists.
+fn magic_square(n: usize) -> Vec<Vec<usize>> {
+    if n % 2 == 1 {
+        // M(i, j) = n*mod(i+j-(n+3)/2, n) + mod(i+2j-2, n) + 1, 1-based.
+        return (1..=n)
+            .map(|i| {
+                (1..=n)
+                    .map(|j| {
+                        let a = (i + j + n - (n + 3) / 2) % n;
+                        let b = (i + 2 * j - 2) % n;
+                        n * a + b + 1
+                    })
+                    .collect()
+            })
+            .collect();
+    }
+    if n.is_multiple_of(4) {
+        // 1..n^2 row by row, with the cells on the "diagonals" of each
+        // 4x4 block replaced by their complement n^2 + 1 - v.
+        return (1..=n)
+            .map(|i| {
+                (1..=n)
+                    .map(|j| {
+                        let v = (i - 1) * n + j;
+                        if (i % 4) / 2 == (j % 4) / 2 {
+                            n * n + 1 - v
+                        } else {
+                            v
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+    }
+    let p = n / 2;
+    let q = magic_square(p);
+    let mut m = vec![vec![0; n]; n];
+    for i in 0..p {
+        for j in 0..p {
+            let v = q[i][j];
+            m[i][j] = v;
+            m[i][j + p] = v + 2 * p * p;
+            m[i + p][j] = v + 3 * p * p;
+            m[i + p][j + p] = v + p * p;
+        }
+    }
+    // Swap the left k columns and the right k-1 columns between the top
+    // and bottom halves, then the middle row's cells in columns 1 and k+1
+    // (one column when k = 0, which makes magic(2) [4 3; 1 2]).
+    let k = (n - 2) / 4;
+    let cols: Vec<usize> = (0..k).chain(n - k + 1..n).collect();
+    for i in 0..p {
+        for &j in &cols {
+            let t = m[i][j];
+            m[i][j] = m[i + p][j];
+            m[i + p][j] = t;
+        }
+    }
+    let middle = if k == 0 { vec![0] } else { vec![0, k] };
+    for j in middle {
+        let t = m[k][j];
+        m[k][j] = m[k + p][j];
+        m[k + p][j] = t;
+    }
+    m
+}
+
+fn magic(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let x = args[0].to_f64("magic: N")?;
+    // MATLAB takes the integer part; n < 1 gives [].
+    if x.is_nan() || x < 1.0 {
+        return Ok(Value::empty().into());
+    }
+    let n = x.floor();
+    if n * n > super::super::index::MAX_ELEMENTS as f64 {
+        return Err(invalid("magic: N is too large"));
+    }
+    let n = n as usize;
+    let m = magic_square(n);
+    let mut data = Vec::with_capacity(n * n);
+    for j in 0..n {
+        data.extend(m.iter().map(|row| row[j] as f64));
+    }
+    Ok(Value::from_array(Array::new(n, n, data)).into())
 }

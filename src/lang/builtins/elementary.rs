@@ -8,9 +8,9 @@
 use num_complex::Complex64;
 
 use super::super::array::{Array, NumClass};
-use super::super::error::{type_error, EvalResult};
+use super::super::error::{invalid, type_error, EvalResult};
 use super::super::interp::Ctx;
-use super::super::ops::{broadcast_shape, map_complex};
+use super::super::ops::{broadcast_shape, map_complex, pow_real};
 use super::super::value::Value;
 use super::{pure, Builtin, Outputs};
 
@@ -221,6 +221,52 @@ fn hypot(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     binary_real(args, "hypot", f64::hypot)
 }
 
+/// The real n-th root as MATLAB computes it: the power, then one Newton
+/// step, which makes exact roots exact (`nthroot(27, 3)` is 3, where
+/// `27^(1/3)` is 3.0000000000000004; Octave keeps the latter).
+fn nthroot_real(x: f64, n: f64) -> f64 {
+    let odd = n.fract() == 0.0 && n.rem_euclid(2.0) == 1.0;
+    let y = if x < 0.0 && odd {
+        -(-x).powf(1.0 / n)
+    } else {
+        x.powf(1.0 / n)
+    };
+    if y == 0.0 || !y.is_finite() || !n.is_finite() {
+        return y;
+    }
+    y - (pow_real(y, n) - x) / (n * pow_real(y, n - 1.0))
+}
+
+fn nthroot(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let complex = |v: &Value| {
+        matches!(v, Value::Complex(_)) || matches!(v, Value::Array(a) if a.is_complex())
+    };
+    if complex(&args[0]) || complex(&args[1]) {
+        return Err(type_error("nthroot: X and N must be real"));
+    }
+    // The element function cannot fail, so it flags what is out of domain.
+    let bad_n = std::cell::Cell::new(false);
+    let bad_x = std::cell::Cell::new(false);
+    let out = binary_real(args, "nthroot", |x, n| {
+        let odd = n.fract() == 0.0 && n.rem_euclid(2.0) == 1.0;
+        if n == 0.0 || n.is_nan() {
+            bad_n.set(true);
+        } else if x < 0.0 && !odd {
+            bad_x.set(true);
+        }
+        nthroot_real(x, n)
+    })?;
+    if bad_n.get() {
+        return Err(invalid("nthroot: N must be a non-zero number"));
+    }
+    if bad_x.get() {
+        return Err(invalid(
+            "nthroot: N must be an odd integer where X is negative (the real root does not exist)",
+        ));
+    }
+    Ok(out)
+}
+
 #[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
     pure("sqrt", 1, 1, "sqrt(x): square root (complex for negative x)", sqrt),
@@ -251,4 +297,5 @@ pub const BUILTINS: &[Builtin] = &[
     pure("real", 1, 1, "real(z): real part", real),
     pure("imag", 1, 1, "imag(z): imaginary part", imag),
     pure("conj", 1, 1, "conj(z): complex conjugate", conj),
+    pure("nthroot", 2, 2, "nthroot(x, n): the real n-th root (negative for negative x and odd n)", nthroot),
 ];

@@ -244,7 +244,9 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         rows_of(&a, move |x| pad_left(num_scalar(x), width))
     } else {
         let digits = (magnitude + 5).clamp(5, 16) as usize;
-        rows_of(&a, move |x| pad_left(c_general(x, digits, false), digits + 7))
+        rows_of(&a, move |x| {
+            pad_left(c_general(x, digits, false), digits + 7)
+        })
     };
     Ok(char_rows(&rows).into())
 }
@@ -267,7 +269,10 @@ fn rows_of(a: &super::super::array::Array, cell: impl Fn(f64) -> String) -> Vec<
         .unwrap_or(0);
     let lines: Vec<String> = lines.iter().map(|l| l[lead..].to_string()).collect();
     let width = lines.iter().map(|l| l.trim_end().len()).max().unwrap_or(0);
-    lines.into_iter().map(|l| l[..width.min(l.len())].to_string()).collect()
+    lines
+        .into_iter()
+        .map(|l| l[..width.min(l.len())].to_string())
+        .collect()
 }
 
 /// Rows of text as a char matrix (one row: a char row vector).

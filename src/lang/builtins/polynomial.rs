@@ -1,12 +1,13 @@
 //! Polynomials and interpolation: `polyval`, `roots`, `poly`, `conv`,
-//! `interp1`.
+//! `polyfit`, `interp1`.
 //!
 //! Owns: these functions; `roots` uses the eigenvalues of the companion
 //! matrix, as MATLAB does (through `numeric::eigen`, which has an iteration
-//! limit).
+//! limit), and `polyfit` solves the Vandermonde system by QR as MATLAB
+//! does.
 use std::borrow::Cow;
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use super::super::array::Array;
@@ -25,6 +26,7 @@ pub const BUILTINS: &[Builtin] = &[
     pure("roots", 1, 1, "roots(p): roots of the polynomial p (highest power first), as a column", roots),
     pure("poly", 1, 1, "poly(r): coefficients of the polynomial with roots r; poly(A): characteristic polynomial", poly),
     pure("conv", 2, 2, "conv(a, b): convolution of vectors, i.e. the product of polynomials a and b", conv),
+    pure("polyfit", 3, 3, "polyfit(x, y, n): the least-squares degree-n polynomial through the points (highest power first); warns and gives the smallest-norm fit when it is not unique", polyfit),
     pure("interp1", 2, 5, "interp1(x, y, xi, method, 'extrap'): 1-D interpolation ('linear', 'nearest', 'previous', 'next'); NaN outside x", interp1),
 ];
 
@@ -343,4 +345,77 @@ fn sample(xs: &[f64], ys: &[f64], v: f64, method: Method, outside: Option<f64>) 
         Method::Next => v > xs[k],
     };
     ys[k + usize::from(right)]
+}
+
+fn polyfit(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+    if nargout > 1 {
+        return Err(invalid(
+            "polyfit: only the coefficients are returned ([p, S, mu] = polyfit is not supported)",
+        ));
+    }
+    let x = vector(&args[0], "polyfit", "x")?;
+    let y = vector(&args[1], "polyfit", "y")?;
+    if x.is_complex() || y.is_complex() {
+        return Err(invalid("polyfit: complex data is not supported"));
+    }
+    if x.len() != y.len() {
+        return Err(invalid(format!(
+            "polyfit: x and y must have the same number of points ({} and {})",
+            x.len(),
+            y.len()
+        )));
+    }
+    if x.is_empty() {
+        return Err(invalid("polyfit: there are no points to fit"));
+    }
+    if !all_finite(&x) || !all_finite(&y) {
+        return Err(invalid("polyfit: x and y must not contain NaN or Inf"));
+    }
+    let n = args[2].to_usize("polyfit: degree N")?;
+    let (m, k) = (x.len(), n + 1);
+    if k > 1000 {
+        return Err(invalid("polyfit: degree N is too large"));
+    }
+    // The Vandermonde matrix built as MATLAB does: last column ones, each
+    // column to the left the one after it times x.
+    let mut v = DMatrix::<f64>::zeros(m, k);
+    for i in 0..m {
+        v[(i, k - 1)] = 1.0;
+        for j in (0..k - 1).rev() {
+            v[(i, j)] = x.re()[i] * v[(i, j + 1)];
+        }
+    }
+    let yv = DVector::from_column_slice(y.re());
+    let p = if k > m {
+        ctx.warn("Polynomial is not unique; degree >= number of data points.");
+        least_norm(&v, &yv)?
+    } else {
+        let qr = v.clone().qr();
+        let (q, r) = (qr.q(), qr.r());
+        let scale = r.diagonal().amax();
+        let tol = scale * m as f64 * f64::EPSILON;
+        if r.diagonal().iter().any(|d| d.abs() <= tol) {
+            ctx.warn("Polynomial is badly conditioned. Add points with distinct X values or reduce the degree of the polynomial.");
+            least_norm(&v, &yv)?
+        } else {
+            let solve = |b: &DVector<f64>| r.solve_upper_triangular(&(q.transpose() * b));
+            let p = solve(&yv).ok_or_else(|| invalid("polyfit: the system is singular"))?;
+            // One step of iterative refinement: the residual of the
+            // solution corrects its last bits, so exact fits come out
+            // exact (polyfit(0:3, [1 3 5 7], 1) is [2 1]).
+            match solve(&(&yv - &v * &p)) {
+                Some(dp) if dp.iter().all(|d| d.is_finite()) => p + dp,
+                _ => p,
+            }
+        }
+    };
+    one(Array::row(p.iter().copied().collect()))
+}
+
+/// The least-squares solution of smallest norm (rank-deficient fits).
+fn least_norm(v: &DMatrix<f64>, y: &DVector<f64>) -> EvalResult<DVector<f64>> {
+    v.clone()
+        .svd(true, true)
+        .solve(y, 1e-14)
+        .map_err(|_| invalid("polyfit: the least-squares problem could not be solved"))
 }

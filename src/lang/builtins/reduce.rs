@@ -1,6 +1,6 @@
 //! Reductions and orderings along a dimension: `sum`, `prod`, `max`,
 //! `min`, `mean`, `cumsum`, `cumprod`, `cummax`, `cummin`, `diff`, `sort`,
-//! `find`, `any`, `all`, `trapz`.
+//! `find`, `any`, `all`, `trapz`; `sort` of cell arrays of strings too.
 //!
 //! Owns: MATLAB's rule for the default dimension (the first one whose size
 //! is not 1) and the shapes of results, including the empty cases
@@ -9,8 +9,8 @@
 //! modulus, then angle. Sums add left to right, so sums of integers are
 //! exact and ordinary data rounds as in MATLAB.
 
-use std::borrow::Cow;
 use std::cmp::Ordering;
+use std::rc::Rc;
 
 use num_complex::Complex64;
 
@@ -18,7 +18,8 @@ use super::super::array::{Array, NumClass};
 use super::super::error::{invalid, type_error, EvalResult};
 use super::super::interp::Ctx;
 use super::super::ops::broadcast_shape;
-use super::super::value::Value;
+use super::super::value::{CellArray, Value};
+use super::lanes::{default_dim, dim_value, make, numeric, one, reduction_lanes, Lanes};
 use super::{pure, Builtin, Outputs};
 
 #[rustfmt::skip]
@@ -39,128 +40,6 @@ pub const BUILTINS: &[Builtin] = &[
     pure("all", 1, 2, "all(A), all(A, dim): true where every element is non-zero", all),
     pure("trapz", 1, 3, "trapz(y), trapz(x, y), trapz(x, y, dim): integral by the trapezoidal rule", trapz),
 ];
-
-// ------------------------------------------------------------------ lanes
-
-/// The one-dimensional slices ("lanes") of a rows × cols array along `dim`.
-/// Lane `k` of the result is element `k` of the reduced array, for every
-/// dimension, so reductions can fill their output in order.
-#[derive(Clone, Copy)]
-struct Lanes {
-    rows: usize,
-    cols: usize,
-    dim: usize,
-}
-
-impl Lanes {
-    fn new(rows: usize, cols: usize, dim: usize) -> Lanes {
-        Lanes { rows, cols, dim }
-    }
-
-    fn count(self) -> usize {
-        match self.dim {
-            1 => self.cols,
-            2 => self.rows,
-            _ => self.rows * self.cols,
-        }
-    }
-
-    fn len(self) -> usize {
-        match self.dim {
-            1 => self.rows,
-            2 => self.cols,
-            _ => 1,
-        }
-    }
-
-    /// Column-major index of element `i` of lane `k`.
-    fn at(self, k: usize, i: usize) -> usize {
-        match self.dim {
-            1 => k * self.rows + i,
-            2 => i * self.rows + k,
-            _ => k,
-        }
-    }
-
-    /// The shape with this lane's length replaced by `n`.
-    fn shape(self, n: usize) -> (usize, usize) {
-        match self.dim {
-            1 => (n, self.cols),
-            2 => (self.rows, n),
-            _ => (self.rows, self.cols),
-        }
-    }
-
-    fn iter<T: Copy>(self, data: &[T], k: usize) -> impl Iterator<Item = T> + '_ {
-        (0..self.len()).map(move |i| data[self.at(k, i)])
-    }
-}
-
-/// MATLAB's default dimension: the first whose size is not 1.
-fn default_dim(a: &Array) -> usize {
-    if a.rows() != 1 || a.cols() == 1 {
-        1
-    } else {
-        2
-    }
-}
-
-/// A dimension argument: a positive integer.
-fn dim_value(v: &Value, func: &str) -> EvalResult<usize> {
-    let d = v.to_f64(&format!("{func}: dimension"))?;
-    if d >= 1.0 && d.fract() == 0.0 && d.is_finite() {
-        Ok(d as usize)
-    } else {
-        Err(invalid(format!(
-            "{func}: dimension must be a positive integer scalar"
-        )))
-    }
-}
-
-/// The lanes a reduction runs along: `dim`, `'all'`, or the default. With
-/// `empty_to_scalar`, a 0×0 input reduces to one value (`sum([]) == 0`).
-fn reduction_lanes(
-    a: &Array,
-    dim: Option<&Value>,
-    func: &str,
-    empty_to_scalar: bool,
-) -> EvalResult<Lanes> {
-    match dim {
-        Some(v) if v.is_string() => {
-            let s = v.to_str(func)?;
-            if s.eq_ignore_ascii_case("all") {
-                // Column-major data read as one column is every element.
-                Ok(Lanes::new(a.len(), 1, 1))
-            } else {
-                Err(invalid(format!("{func}: unknown option '{s}'")))
-            }
-        }
-        Some(v) => Ok(Lanes::new(a.rows(), a.cols(), dim_value(v, func)?)),
-        None if empty_to_scalar && a.rows() == 0 && a.cols() == 0 => Ok(Lanes::new(0, 1, 1)),
-        None => Ok(Lanes::new(a.rows(), a.cols(), default_dim(a))),
-    }
-}
-
-/// The argument as an array, or an error naming the function.
-fn numeric<'a>(v: &'a Value, func: &str) -> EvalResult<Cow<'a, Array>> {
-    v.to_array().map_err(|_| {
-        type_error(format!(
-            "{func}: argument must be numeric, not {}",
-            v.class_name()
-        ))
-    })
-}
-
-fn make(rows: usize, cols: usize, re: Vec<f64>, im: Option<Vec<f64>>) -> Array {
-    match im {
-        Some(im) => Array::complex(rows, cols, re, im),
-        None => Array::new(rows, cols, re),
-    }
-}
-
-fn one(a: Array) -> EvalResult<Outputs> {
-    Ok(Outputs::One(Value::from_array(a)))
-}
 
 // ------------------------------------------------------------- reductions
 
@@ -401,7 +280,6 @@ fn running_extremum(args: &[Value], is_max: bool, func: &str) -> EvalResult<Outp
 }
 
 fn sort(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
-    let a = numeric(&args[0], "sort")?;
     let mut dim = None;
     let mut descend = false;
     for v in &args[1..] {
@@ -419,6 +297,10 @@ fn sort(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
             dim = Some(dim_value(v, "sort")?);
         }
     }
+    if let Value::Cell(c) = &args[0] {
+        return sort_cells(c, dim, descend, nargout);
+    }
+    let a = numeric(&args[0], "sort")?;
     let l = Lanes::new(a.rows(), a.cols(), dim.unwrap_or_else(|| default_dim(&a)));
     let complex = a.is_complex();
     let z = a.to_complex_vec();
@@ -455,6 +337,54 @@ fn sort(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
         ]));
     }
     one(s)
+}
+
+/// `sort` of a cell array of strings: by character codes, element by
+/// element (so 'B' < 'a' and 'a' < 'ab'), stable both ways, as MATLAB.
+fn sort_cells(
+    c: &CellArray,
+    dim: Option<usize>,
+    descend: bool,
+    nargout: usize,
+) -> EvalResult<Outputs> {
+    let texts = c
+        .data
+        .iter()
+        .map(|v| match v {
+            Value::Array(a) if a.class() == NumClass::Char || a.is_empty() => Ok(a.re()),
+            _ => Err(type_error(
+                "sort: only cell arrays of character strings may be sorted",
+            )),
+        })
+        .collect::<EvalResult<Vec<_>>>()?;
+    let default = if c.rows != 1 || c.cols == 1 { 1 } else { 2 };
+    let l = Lanes::new(c.rows, c.cols, dim.unwrap_or(default));
+    let mut data = c.data.clone();
+    let mut index = vec![0.0; c.data.len()];
+    let mut order: Vec<usize> = Vec::with_capacity(l.len());
+    for k in 0..l.count() {
+        order.clear();
+        order.extend(0..l.len());
+        let text = |i: usize| texts[l.at(k, i)];
+        order.sort_by(|&p, &q| {
+            let (p, q) = if descend { (q, p) } else { (p, q) };
+            text(p).partial_cmp(text(q)).unwrap_or(Ordering::Equal)
+        });
+        for (i, &src) in order.iter().enumerate() {
+            data[l.at(k, i)] = c.data[l.at(k, src)].clone();
+            index[l.at(k, i)] = (src + 1) as f64;
+        }
+    }
+    let s = Value::Cell(Rc::new(CellArray {
+        rows: c.rows,
+        cols: c.cols,
+        data,
+    }));
+    if nargout >= 2 {
+        let i = Value::from_array(Array::new(c.rows, c.cols, index));
+        return Ok(Outputs::Many(vec![s, i]));
+    }
+    Ok(s.into())
 }
 
 // ----------------------------------------------------------- cumulative

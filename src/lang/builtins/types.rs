@@ -7,8 +7,8 @@ use std::rc::Rc;
 
 use super::super::array::{Array, NumClass};
 use super::super::error::{invalid, type_error, EvalResult};
-use super::super::interp::Ctx;
 use super::super::function::FuncValue;
+use super::super::interp::Ctx;
 use super::super::value::{CellArray, Struct, Value};
 use super::{pure, Builtin, Outputs, VARIADIC};
 
@@ -80,59 +80,11 @@ pub const BUILTINS: &[Builtin] = &[
     pure("isfield", 2, 2, "isfield(s, 'name'): whether struct s has that field", isfield),
     pure("fieldnames", 1, 1, "fieldnames(s): the field names as a cell column", fieldnames),
     pure("rmfield", 2, 2, "rmfield(s, 'name'): s without that field", rmfield),
+    pure("struct2cell", 1, 1, "struct2cell(s): the field values as a cell column, in field order", struct2cell),
+    pure("getfield", 2, VARIADIC, "getfield(s, 'a'), getfield(s, 'a', 'b'): the value of s.a (s.a.b)", getfield),
+    pure("setfield", 3, VARIADIC, "setfield(s, 'a', v), setfield(s, 'a', 'b', v): a copy of s with s.a (s.a.b) set to v", setfield),
+    pure("orderfields", 1, 2, "orderfields(s), orderfields(s, order); [t, p] = orderfields(...): fields sorted by name (or in the given order)", orderfields),
     pure("isequal", 2, VARIADIC, "isequal(A, B, ...): whether all are equal in size and value", isequal),
-    pure(
-        "strcmp",
-        2,
-        2,
-        "strcmp(a, b): whether two strings are equal",
-        |_, a, _| {
-            Ok(Value::Bool(
-                a[0].is_string() == a[1].is_string()
-                    && a[0].is_string()
-                    && a[0].to_str("")? == a[1].to_str("")?
-                    || a[0].numel() == 0
-                        && a[1].numel() == 0
-                        && a[0].is_string()
-                        && a[1].is_string(),
-            )
-            .into())
-        },
-    ),
-    pure(
-        "strcmpi",
-        2,
-        2,
-        "strcmpi(a, b): strcmp ignoring case",
-        |_, a, _| {
-            Ok(Value::Bool(
-                a[0].is_string()
-                    && a[1].is_string()
-                    && a[0].to_str("")?.to_lowercase() == a[1].to_str("")?.to_lowercase(),
-            )
-            .into())
-        },
-    ),
-    pure("upper", 1, 1, "upper(s): upper-case", |_, a, _| {
-        Ok(Value::str(&a[0].to_str("upper")?.to_uppercase()).into())
-    }),
-    pure("lower", 1, 1, "lower(s): lower-case", |_, a, _| {
-        Ok(Value::str(&a[0].to_str("lower")?.to_lowercase()).into())
-    }),
-    pure("strtrim", 1, 1, "strtrim(s): without leading and trailing white space", |_, a, _| Ok(Value::str(a[0].to_str("strtrim")?.trim()).into())),
-    pure(
-        "strcat",
-        1,
-        VARIADIC,
-        "strcat(a, b, ...): join strings",
-        |_, a, _| {
-            let mut s = String::new();
-            for v in a {
-                s.push_str(v.to_str("strcat")?.trim_end());
-            }
-            Ok(Value::str(&s).into())
-        },
-    ),
     pure("num2cell", 1, 1, "num2cell(A): a cell array with one element of A per cell", num2cell),
     pure(
         "func2str",
@@ -290,6 +242,150 @@ fn rmfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         )));
     }
     Ok(Value::Struct(Rc::new(s)).into())
+}
+
+fn struct_arg<'a>(v: &'a Value, func: &str) -> EvalResult<&'a Rc<Struct>> {
+    match v {
+        Value::Struct(s) => Ok(s),
+        other => Err(type_error(format!(
+            "{func}: argument S must be a struct, not a {}",
+            other.class_name()
+        ))),
+    }
+}
+
+/// The field names of a getfield/setfield path.
+fn field_path(args: &[Value], func: &str) -> EvalResult<Vec<String>> {
+    args.iter()
+        .map(|v| match v {
+            // MATLAB's {index} arguments select struct-array elements.
+            Value::Cell(_) => Err(invalid(format!(
+                "{func}: index arguments ({{...}}) are not supported (struct arrays are not)"
+            ))),
+            v => v.to_str(&format!("{func}: field name")),
+        })
+        .collect()
+}
+
+fn struct2cell(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let s = struct_arg(&args[0], "struct2cell")?;
+    let data: Vec<Value> = s.fields().map(|(_, v)| v.clone()).collect();
+    Ok(Value::Cell(Rc::new(CellArray {
+        rows: data.len(),
+        cols: 1,
+        data,
+    }))
+    .into())
+}
+
+fn getfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let mut v = &args[0];
+    for name in field_path(&args[1..], "getfield")? {
+        let s = struct_arg(v, "getfield")?;
+        v = s.get(&name).ok_or_else(|| {
+            invalid(format!(
+                "getfield: reference to non-existent field '{name}'"
+            ))
+        })?;
+    }
+    Ok(v.clone().into())
+}
+
+/// `s` with the field path set to `value`; missing levels become structs.
+fn set_path(s: &Value, path: &[String], value: Value) -> EvalResult<Value> {
+    let Some((name, rest)) = path.split_first() else {
+        return Ok(value);
+    };
+    let mut st: Struct = match s {
+        Value::Struct(s) => (**s).clone(),
+        // `[]` becomes a struct, as `s = []; s.a = 1` does.
+        v if v.numel() == 0 && v.is_numeric_like() => Struct::new(),
+        other => {
+            return Err(type_error(format!(
+                "setfield: cannot set field '{name}' of a {}",
+                other.class_name()
+            )))
+        }
+    };
+    if !is_valid_name(name) {
+        return Err(invalid(format!("setfield: invalid field name '{name}'")));
+    }
+    let inner = match st.get(name) {
+        Some(v) => set_path(v, rest, value)?,
+        None => set_path(&Value::empty(), rest, value)?,
+    };
+    st.set(name, inner);
+    Ok(Value::Struct(Rc::new(st)))
+}
+
+fn is_valid_name(s: &str) -> bool {
+    s.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+        && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+fn setfield(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let n = args.len();
+    let path = field_path(&args[1..n - 1], "setfield")?;
+    Ok(set_path(&args[0], &path, args[n - 1].clone())?.into())
+}
+
+fn orderfields(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+    let s = struct_arg(&args[0], "orderfields")?;
+    let names: Vec<&str> = s.fields().map(|(n, _)| n).collect();
+    let position = |name: &str| names.iter().position(|n| *n == name);
+    let order: Vec<usize> = match args.get(1) {
+        // ASCII order, so upper case sorts before lower case (MATLAB).
+        None => {
+            let mut order: Vec<usize> = (0..names.len()).collect();
+            order.sort_by(|&a, &b| names[a].cmp(names[b]));
+            order
+        }
+        Some(spec) => {
+            let wanted: Vec<Option<usize>> = match spec {
+                Value::Struct(t) => t.fields().map(|(n, _)| position(n)).collect(),
+                Value::Cell(c) => c
+                    .data
+                    .iter()
+                    .map(|v| v.to_str("orderfields: field name").map(|n| position(&n)))
+                    .collect::<EvalResult<_>>()?,
+                v => v
+                    .to_f64_vec("orderfields: permutation")?
+                    .iter()
+                    .map(|&p| {
+                        (p >= 1.0 && p.fract() == 0.0 && p <= names.len() as f64)
+                            .then(|| p as usize - 1)
+                    })
+                    .collect(),
+            };
+            let mut seen = vec![false; names.len()];
+            let valid = wanted.len() == names.len()
+                && wanted.iter().all(|w| match w {
+                    Some(k) if !seen[*k] => {
+                        seen[*k] = true;
+                        true
+                    }
+                    _ => false,
+                });
+            if !valid {
+                return Err(invalid(
+                    "orderfields: the order must name every field of S exactly once",
+                ));
+            }
+            wanted.into_iter().flatten().collect()
+        }
+    };
+    let mut t = Struct::new();
+    for &k in &order {
+        if let Some(v) = s.get(names[k]) {
+            t.set(names[k], v.clone());
+        }
+    }
+    let t = Value::Struct(Rc::new(t));
+    if nargout >= 2 {
+        let perm = order.iter().map(|&k| (k + 1) as f64).collect();
+        return Ok(Outputs::Many(vec![t, Value::column(perm)]));
+    }
+    Ok(t.into())
 }
 
 /// Structural equality as `isequal` sees it (class of numbers ignored).
