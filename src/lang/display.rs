@@ -80,7 +80,17 @@ fn layout(values: &[f64], fmt: Format, scalar: bool) -> Layout {
     let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
     let inf_or_nan = finite.len() != values.len();
     let prec = fmt.precision();
-    let all_int = finite.iter().all(|v| v.fract() == 0.0);
+    // Octave tests a matrix for integers in single precision (so
+    // `[3.0000000000000018 2]` shows as `3 2`, while `[1+1e-7 1]` does
+    // not); a scalar must be an integer exactly.
+    let all_int = if scalar {
+        finite.iter().all(|v| v.fract() == 0.0)
+    } else {
+        finite.iter().all(|&v| {
+            let single = v as f32;
+            single.is_finite() && single.fract() == 0.0
+        })
+    };
     let max_abs = finite.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let min_abs = finite.iter().fold(f64::INFINITY, |m, v| m.min(v.abs()));
     let min_abs = if min_abs.is_finite() { min_abs } else { 0.0 };
@@ -136,7 +146,7 @@ fn number(x: f64, lay: Layout) -> String {
         return s.to_string();
     }
     match lay {
-        Layout::Int { .. } => format!("{}", x as i128),
+        Layout::Int { .. } => format!("{}", x.round() as i128),
         Layout::Fixed { rd, .. } => {
             if x == 0.0 {
                 "0".to_string()
@@ -144,6 +154,8 @@ fn number(x: f64, lay: Layout) -> String {
                 format!("{x:.rd$}")
             }
         }
+        // Exact zeros print as `0` in every layout, as Octave does.
+        Layout::Exp { .. } if x == 0.0 => "0".to_string(),
         Layout::Exp { rd } => exp_form(x, rd),
     }
 }

@@ -106,13 +106,88 @@ fn roots(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
             }
             complex_eigenvalues(m)
         };
-        r.extend(eig.ok_or_else(|| invalid("roots: the eigenvalue iteration did not converge"))?);
+        let eig = eig.ok_or_else(|| invalid("roots: the eigenvalue iteration did not converge"))?;
+        r.extend(eig.into_iter().map(|z| polish(c, z)));
     }
     one(Array::from_complex(r.len(), 1, &r))
 }
 
+/// Newton steps on p from an eigenvalue of the companion matrix, kept only
+/// while they shrink |p(z)| and move z by rounding-sized amounts, so a
+/// root that is an integer (`roots([1 -6 11 -6])`) comes out exact and
+/// a multiple or clustered root is left as the eigenvalue solver gave it.
+fn polish(c: &[Complex64], z: Complex64) -> Complex64 {
+    let eval = |x: Complex64| -> (Complex64, Complex64) {
+        let mut p = c[0];
+        let mut dp = Complex64::new(0.0, 0.0);
+        for &k in &c[1..] {
+            dp = dp * x + p;
+            p = p * x + k;
+        }
+        (p, dp)
+    };
+    let mut best = z;
+    let (mut best_p, _) = eval(z);
+    for _ in 0..3 {
+        let (p, dp) = eval(best);
+        if p.norm() == 0.0 || dp.norm() == 0.0 {
+            break;
+        }
+        let step = p / dp;
+        if !step.is_finite() || step.norm() > 1e-8 * best.norm().max(1.0) {
+            break;
+        }
+        let next = best - step;
+        let (next_p, _) = eval(next);
+        if next_p.norm() >= best_p.norm() && next_p.norm() != 0.0 {
+            break;
+        }
+        best = next;
+        best_p = next_p;
+    }
+    // Keep the real roots of a real polynomial real.
+    if c.iter().all(|k| k.im == 0.0) && z.im == 0.0 {
+        best.im = 0.0;
+    }
+    best
+}
+
+/// The characteristic polynomial of a small integer matrix, exactly, by
+/// the Faddeev–LeVerrier recurrence (every intermediate is an integer;
+/// `None` when one grows past 2^50 and could round).
+fn integer_charpoly(a: &Array) -> Option<Vec<f64>> {
+    let n = a.rows();
+    if n > 10 || a.is_complex() || a.re().iter().any(|x| x.fract() != 0.0) {
+        return None;
+    }
+    let m = to_rmat(a);
+    let mut c = vec![0.0; n + 1];
+    c[0] = 1.0;
+    let mut mk = DMatrix::<f64>::zeros(n, n);
+    for k in 1..=n {
+        // M_k = A M_{k-1} + c_{k-1} I; c_k = -trace(A M_k) / k
+        mk = &m * &mk + DMatrix::<f64>::identity(n, n) * c[k - 1];
+        let am = &m * &mk;
+        let t = am.trace();
+        if mk.iter().chain(am.iter()).any(|v| v.abs() > (1u64 << 50) as f64) {
+            return None;
+        }
+        let ck = -t / k as f64;
+        if ck.fract() != 0.0 {
+            return None;
+        }
+        c[k] = ck;
+    }
+    Some(c)
+}
+
 fn poly(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let a = numeric(&args[0], "poly")?;
+    if !a.is_vector() && a.rows() == a.cols() && !a.is_empty() {
+        if let Some(c) = integer_charpoly(&a) {
+            return one(Array::row(c));
+        }
+    }
     let e: Vec<Complex64> = if a.is_empty() {
         Vec::new()
     } else if a.is_vector() {
