@@ -327,36 +327,11 @@ impl Interp {
                 make_range(&a, s.as_ref(), &b).map_err(|e| e.at(*span))
             }
             Node::Matrix { rows, span } => {
-                let mut vals = Vec::with_capacity(rows.len());
-                for row in rows {
-                    let mut r = Vec::with_capacity(row.len());
-                    for e in row {
-                        match e {
-                            Node::CellIndex { .. } => {
-                                r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec())
-                            }
-                            _ => r.push(self.eval(frame, e)?),
-                        }
-                    }
-                    vals.push(r);
-                }
+                let vals = self.eval_rows(frame, rows)?;
                 super::concat::concat(vals).map_err(|e| e.at(*span))
             }
             Node::CellLit { rows, span } => {
-                let mut vals = Vec::with_capacity(rows.len());
-                for row in rows {
-                    let mut r = Vec::with_capacity(row.len());
-                    for e in row {
-                        match e {
-                            // `{c{:}}` holds the elements of c.
-                            Node::CellIndex { .. } => {
-                                r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec())
-                            }
-                            _ => r.push(self.eval(frame, e)?),
-                        }
-                    }
-                    vals.push(r);
-                }
+                let vals = self.eval_rows(frame, rows)?;
                 super::concat::cell_literal(vals).map_err(|e| e.at(*span))
             }
             Node::Transpose {
@@ -417,6 +392,25 @@ impl Interp {
     }
 
     // ------------------------------------------------------------ calls
+
+    /// The elements of `[...]` or `{...}`, row by row; `c{:}` contributes
+    /// all of its elements.
+    fn eval_rows(&mut self, frame: &mut Frame, rows: &[Vec<Node>]) -> EvalResult<Vec<Vec<Value>>> {
+        let mut vals = Vec::with_capacity(rows.len());
+        for row in rows {
+            let mut r = Vec::with_capacity(row.len());
+            for e in row {
+                match e {
+                    Node::CellIndex { .. } => {
+                        r.extend(self.eval_multi(frame, e, usize::MAX)?.into_vec())
+                    }
+                    _ => r.push(self.eval(frame, e)?),
+                }
+            }
+            vals.push(r);
+        }
+        Ok(vals)
+    }
 
     /// Call what a name resolved to.
     pub fn call(

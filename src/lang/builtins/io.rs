@@ -205,7 +205,7 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         }
         // A precision for a matrix: `%{p+7}.{p}g` per column (Octave).
         let cell = move |x: f64| pad_left(c_general(x, digits, false), digits + 7);
-        return Ok(char_rows(&rows_of(&a, cell)).into());
+        return Ok(one_or_rows(&rows_of(&a, cell)).into());
     }
     if a.is_complex() {
         let parts: Vec<String> = (0..a.len())
@@ -248,7 +248,15 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
             pad_left(c_general(x, digits, false), digits + 7)
         })
     };
-    Ok(char_rows(&rows).into())
+    Ok(one_or_rows(&rows).into())
+}
+
+/// One line as a char row vector, several as a char matrix.
+fn one_or_rows(lines: &[String]) -> Value {
+    match lines {
+        [one] => Value::str(one),
+        _ => super::types::char_rows(lines),
+    }
 }
 
 fn pad_left(s: String, width: usize) -> String {
@@ -273,23 +281,6 @@ fn rows_of(a: &super::super::array::Array, cell: impl Fn(f64) -> String) -> Vec<
         .into_iter()
         .map(|l| l[..width.min(l.len())].to_string())
         .collect()
-}
-
-/// Rows of text as a char matrix (one row: a char row vector).
-fn char_rows(lines: &[String]) -> Value {
-    if let [one] = lines {
-        return Value::str(one);
-    }
-    let width = lines.iter().map(|l| l.chars().count()).max().unwrap_or(0);
-    let mut data = vec![32.0; lines.len() * width];
-    for (r, l) in lines.iter().enumerate() {
-        for (c, ch) in l.chars().enumerate() {
-            data[c * lines.len() + r] = ch as u32 as f64;
-        }
-    }
-    Value::from_array(
-        super::super::array::Array::new(lines.len(), width, data).with_class(NumClass::Char),
-    )
 }
 
 /// num2str of one real number: integers exactly, others with

@@ -169,7 +169,11 @@ fn integer_charpoly(a: &Array) -> Option<Vec<f64>> {
         mk = &m * &mk + DMatrix::<f64>::identity(n, n) * c[k - 1];
         let am = &m * &mk;
         let t = am.trace();
-        if mk.iter().chain(am.iter()).any(|v| v.abs() > (1u64 << 50) as f64) {
+        if mk
+            .iter()
+            .chain(am.iter())
+            .any(|v| v.abs() > (1u64 << 50) as f64)
+        {
             return None;
         }
         let ck = -t / k as f64;

@@ -188,7 +188,7 @@ fn char_fn(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 }
 
 /// Stack strings as rows of a char matrix, padded with spaces.
-fn char_rows(strs: &[String]) -> Value {
+pub(super) fn char_rows(strs: &[String]) -> Value {
     let width = strs.iter().map(|s| s.chars().count()).max().unwrap_or(0);
     let rows = strs.len();
     let mut data = vec![32.0; rows * width];
