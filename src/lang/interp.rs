@@ -170,8 +170,9 @@ impl Interp {
 
     /// Run a parsed program in the workspace.
     pub fn run_program(&mut self, program: &ast::Program) -> EvalResult<()> {
-        // Register every function first so bodies can call each other.
-        let first_new = self.functions.len();
+        // Register every function's name first, so that bodies compiled
+        // next resolve calls to each other whatever their order.
+        let mut slots = Vec::with_capacity(program.functions.len());
         for f in &program.functions {
             let k = match self.function_index.get(&f.name.node) {
                 Some(&k) => k,
@@ -191,7 +192,9 @@ impl Interp {
                     k
                 }
             };
-            let _ = first_new;
+            slots.push(k);
+        }
+        for (f, k) in program.functions.iter().zip(slots) {
             let compiled = self.compile_function(f)?;
             self.functions[k] = Rc::new(compiled);
         }

@@ -53,25 +53,22 @@ pub fn range_element(a: f64, s: f64, b: f64, n: usize, k: usize) -> f64 {
 }
 
 pub(super) fn make_range(a: &Value, s: Option<&Value>, b: &Value) -> EvalResult<Value> {
-    let first = |v: &Value, what: &str| -> EvalResult<f64> {
+    // MATLAB uses the first element of a non-scalar bound.
+    let first = |v: &Value| -> EvalResult<f64> {
         match v {
             Value::Num(x) => Ok(*x),
             _ => {
                 let arr = v.to_array()?;
-                if arr.is_empty() {
-                    return Ok(f64::NAN);
-                }
-                let _ = what;
-                Ok(arr.re()[0])
+                Ok(arr.re().first().copied().unwrap_or(f64::NAN))
             }
         }
     };
-    let x = first(a, "range start")?;
+    let x = first(a)?;
     let step = match s {
-        Some(v) => first(v, "range step")?,
+        Some(v) => first(v)?,
         None => 1.0,
     };
-    let y = first(b, "range end")?;
+    let y = first(b)?;
     let n = range_count(x, step, y);
     if n > index::MAX_ELEMENTS {
         return Err(ErrorKind::TooLarge {

@@ -11,7 +11,7 @@ use std::rc::Rc;
 use num_complex::Complex64;
 
 use super::super::args::{dims_args, f64_arg};
-use super::super::array::{Array, NumClass};
+use super::super::array::Array;
 use super::super::error::{invalid, EvalResult};
 use super::super::interp::Ctx;
 use super::super::value::{CellArray, Struct, Value};
@@ -318,7 +318,6 @@ fn colon(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let data = (0..n)
         .map(|k| super::super::range::range_element(a, s, b, n, k))
         .collect();
-    let _ = NumClass::Double;
     Ok(Value::row(data).into())
 }
 

@@ -7,7 +7,7 @@
 
 use num_complex::Complex64;
 
-use super::super::array::{Array, NumClass};
+use super::super::array::Array;
 use super::super::error::{invalid, type_error, EvalResult};
 use super::super::interp::Ctx;
 use super::super::ops::{broadcast_shape, map_complex, pow_real};
@@ -179,7 +179,6 @@ fn binary_real(args: &[Value], name: &str, f: impl Fn(f64, f64) -> f64) -> EvalR
             out.push(f(x, y));
         }
     }
-    let _ = NumClass::Double;
     Ok(Value::from_array(Array::new(r, c, out)).into())
 }
 

@@ -210,7 +210,7 @@ fn arrayfun(it: &mut Interp, mut args: Vec<Value>, nargout: usize) -> EvalResult
     collect_uniform(results, rows, cols, uniform, nout, "arrayfun")
 }
 
-fn assert(it: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
+fn assert(_: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
     let fail = |message: String| -> EvalResult<Outputs> {
         Err(ErrorKind::User {
             identifier: "odelab:assert".into(),
@@ -243,7 +243,6 @@ fn assert(it: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
                 if values_equal(obs, exp) {
                     return Ok(Outputs::None);
                 }
-                let _ = it;
                 return fail("ASSERT errors for: assert (cond,expected,tol)\n\n  Observed and expected values differ".into());
             }
             let (a, b) = (obs.to_array()?, exp.to_array()?);
