@@ -485,7 +485,9 @@ impl Interp {
                     }
                     .into());
                 }
-                let mut frame: Frame = Vec::with_capacity(code.n_slots);
+                // Frames are reused: an anonymous function called in a loop
+                // (an ODE right-hand side) should not allocate per call.
+                let mut frame: Frame = self.frame_pool.pop().unwrap_or_default();
                 let n_args = args.len();
                 frame.extend(args.into_iter().map(Some));
                 frame.resize(code.n_params, None);
@@ -498,8 +500,17 @@ impl Interp {
                 // A statement `f(5)` asks for no output, so `@(x) disp(x)` works.
                 let r = self.eval_multi(&mut frame, &code.body, nargout);
                 self.calls.pop();
+                self.recycle(frame);
                 r
             }
+        }
+    }
+
+    /// Return a frame to the pool, emptied.
+    fn recycle(&mut self, mut frame: Frame) {
+        if self.frame_pool.len() < 64 {
+            frame.clear();
+            self.frame_pool.push(frame);
         }
     }
 

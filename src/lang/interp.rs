@@ -101,6 +101,7 @@ pub struct Interp {
     pub(super) globals: HashMap<String, Value>,
     pub(super) end_stack: Vec<Value>,
     pub(super) calls: Vec<CallInfo>,
+    pub(super) frame_pool: Vec<Frame>,
 }
 
 impl Interp {
@@ -121,6 +122,7 @@ impl Interp {
             globals: HashMap::new(),
             end_stack: Vec::new(),
             calls: Vec::new(),
+            frame_pool: Vec::new(),
         }
     }
 
