@@ -407,6 +407,10 @@ pub fn solve(a: &Array, b: &Array) -> EvalResult<Array> {
         }
         .into());
     }
+    if a.is_empty() || b.is_empty() {
+        // An empty system has the empty (or zero) solution of the right shape.
+        return Ok(Array::zeros(a.cols(), b.cols()));
+    }
     if a.is_complex() || b.is_complex() {
         let (ma, mb) = (to_cmat(a), to_cmat(b));
         let x = if a.rows() == a.cols() {
