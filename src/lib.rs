@@ -19,7 +19,12 @@
 //! - [`lang`]: values, compiler, interpreter, builtins. Architecture
 //!   invariant: names are resolved to slots once, before running; nothing a
 //!   user types may panic — errors are values with spans.
+//! - [`session`]: parse + run + render, shared by every front end.
 //! - `cli`, `repl` (in the binary): options, exit codes, no mathematics.
+//!
+//! Architecture invariant (tests/tidy.rs): every file starts with a `//!`
+//! saying what it owns, there is no `mod.rs`, and no layer names a layer
+//! after it.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
