@@ -21,6 +21,7 @@ pub mod ops;
 pub mod printf;
 pub mod range;
 pub mod scalar;
+pub mod scope;
 pub mod value;
 
 pub use error::{ErrorKind, EvalError};
