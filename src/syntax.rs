@@ -6,6 +6,7 @@
 
 pub mod ast;
 mod error;
+mod parse_error;
 mod parser;
 mod precheck;
 pub mod pretty;
