@@ -8,6 +8,7 @@ pub mod args;
 pub mod array;
 mod assign;
 pub mod builtins;
+mod call;
 pub mod code;
 pub mod compile;
 pub mod concat;
