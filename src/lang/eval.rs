@@ -1,10 +1,9 @@
-//! Evaluating expressions and calling functions.
+//! Evaluating expressions.
 //!
 //! Owns: `Interp::eval` (one value) and `eval_multi` (a call's several
-//! outputs, `c{:}`), indexing a value, `end`, and calls of builtins, user
-//! functions and handles with the recursion limit. The scalar fast lane
-//! (`scalar`) is tried first wherever the compiler put one. It must not
-//! execute statements.
+//! outputs, `c{:}`), indexing a value, `end`, literals and ranges. The
+//! scalar fast lane (`scalar`) is tried first wherever the compiler put
+//! one; calls themselves are `call`'s. It must not execute statements.
 
 use std::rc::Rc;
 
