@@ -16,7 +16,9 @@ use crate::syntax::Span;
 use super::array::Array;
 use super::assign::store_element;
 use super::builtins::{self};
-use super::compile::{is_empty_literal, Compiler, Node, Op, PathStep, Scope, Slot, Store, Target};
+use super::compile::{
+    is_empty_literal, Compiler, FastStore, Node, Op, PathStep, Scope, Slot, Store, Target,
+};
 use super::display::{self, Format};
 use super::error::{ErrorKind, EvalError, EvalResult};
 use super::function::Callee;
@@ -24,6 +26,16 @@ use super::index::{self, Sub};
 use super::range::{range_count, range_last};
 use super::scalar;
 use super::value::{CellArray, Struct, Value};
+
+/// `x(k) = v` through the scalar fast lane; false when it must go the
+/// general way (nothing is changed then).
+#[inline]
+fn fast_store(frame: &mut Frame, f: &FastStore) -> bool {
+    match (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index)) {
+        (Some(v), Some(k)) => store_element(frame, f.slot, k, v),
+        _ => false,
+    }
+}
 
 /// Set by the Ctrl-C handler; checked at every loop iteration and call.
 pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
@@ -275,12 +287,8 @@ impl Interp {
                 ..
             } = op
             {
-                if let (Some(v), Some(k)) =
-                    (scalar::eval(frame, &f.value), scalar::eval(frame, &f.index))
-                {
-                    if store_element(frame, f.slot, k, v) {
-                        continue;
-                    }
+                if fast_store(frame, f) {
+                    continue;
                 }
             }
             match self.exec(frame, op)? {
@@ -535,6 +543,20 @@ impl Interp {
                 return Ok(Flow::Normal);
             }
             let last = range_last(a, s, b, n);
+            // A body made only of scalar stores (`Y(i) = Y(i-1) + h*...`)
+            // runs them directly; the first that cannot be done in place
+            // hands the rest of that iteration to the general path.
+            let stores: Option<Vec<&FastStore>> = body
+                .iter()
+                .map(|op| match op {
+                    Op::Assign {
+                        fast: Some(f),
+                        print: false,
+                        ..
+                    } => Some(f.as_ref()),
+                    _ => None,
+                })
+                .collect();
             for k in 0..n {
                 check_interrupt()?;
                 let v = Value::Num(if k + 1 == n { last } else { a + k as f64 * s });
@@ -542,7 +564,17 @@ impl Interp {
                     Store::Slot(slot) => frame[*slot] = Some(v),
                     Store::Global(_) => self.assign(frame, var, v)?,
                 }
-                match self.exec_block(frame, body)? {
+                let mut from = 0;
+                if let Some(stores) = &stores {
+                    from = stores
+                        .iter()
+                        .position(|f| !fast_store(frame, f))
+                        .unwrap_or(body.len());
+                }
+                if from == body.len() {
+                    continue;
+                }
+                match self.exec_block(frame, &body[from..])? {
                     Flow::Break => break,
                     Flow::Return => return Ok(Flow::Return),
                     _ => {}
