@@ -393,3 +393,18 @@ fn ranges_end_where_octave_ends_them() {
     check("disp(10:-3:1)", "   10    7    4    1\n");
     check("disp(numel(1:0))", "0\n");
 }
+
+#[test]
+fn scalar_store_loops_fall_back_mid_iteration() {
+    // `Y` is shared with `W` when the loop starts, so its first store must
+    // copy (the general path) while `T(i)` before it is done in place.
+    check(
+        "Y = [1 2]; W = Y; for i = 1:2; T(i) = i; Y(i) = 10*i; end; disp(W); disp(Y); disp(T)",
+        "   1   2\n   10   20\n   1   2\n",
+    );
+    // A complex result in the middle of a store loop (Octave 7.3's output).
+    check(
+        "for k = 1:3; r(k) = (-1)^(k/2); end; disp(r)",
+        "   0.0000 + 1.0000i  -1.0000 +      0i  -0.0000 - 1.0000i\n",
+    );
+}
