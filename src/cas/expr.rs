@@ -1,0 +1,695 @@
+//! Expressions in a canonical form, built only by smart constructors.
+//!
+//! Owns: `Expr` — immutable and shared (`Rc`), with few node kinds (number,
+//! symbol, constant, n-ary sum, n-ary product, power, function call; no
+//! subtraction or division: a − b is a + (−1)·b, a/b is a·b⁻¹, as in
+//! symbolica's `Atom`). The constructors flatten, sort, fold numbers and
+//! collect like terms (`2*x + 3*x` → `5*x`) and like factors (`x*x` →
+//! `x^2`), so equal expressions are structurally equal and `x+1 == 1+x`.
+//! It must not print, parse or simplify beyond that canonical form.
+
+use std::cmp::Ordering;
+use std::rc::Rc;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use super::number::Number;
+
+/// Known functions (nothing matches on names after lowering).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Func {
+    /// `exp` (first, so that exponentials print before trigonometric factors)
+    Exp,
+    /// `sin`
+    Sin,
+    /// `cos`
+    Cos,
+    /// `tan`
+    Tan,
+    /// `log` (natural)
+    Log,
+    /// `abs`
+    Abs,
+    /// `sign`
+    Sign,
+    /// `asin`
+    Asin,
+    /// `acos`
+    Acos,
+    /// `atan`
+    Atan,
+    /// `sinh`
+    Sinh,
+    /// `cosh`
+    Cosh,
+    /// `tanh`
+    Tanh,
+    /// `heaviside`
+    Heaviside,
+    /// `dirac`
+    Dirac,
+}
+
+impl Func {
+    /// The MATLAB name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Exp => "exp",
+            Func::Log => "log",
+            Func::Abs => "abs",
+            Func::Sign => "sign",
+            Func::Asin => "asin",
+            Func::Acos => "acos",
+            Func::Atan => "atan",
+            Func::Sinh => "sinh",
+            Func::Cosh => "cosh",
+            Func::Tanh => "tanh",
+            Func::Heaviside => "heaviside",
+            Func::Dirac => "dirac",
+        }
+    }
+
+    /// The function of a MATLAB name.
+    pub fn from_name(name: &str) -> Option<Func> {
+        Some(match name {
+            "sin" => Func::Sin,
+            "cos" => Func::Cos,
+            "tan" => Func::Tan,
+            "exp" => Func::Exp,
+            "log" => Func::Log,
+            "abs" => Func::Abs,
+            "sign" => Func::Sign,
+            "asin" => Func::Asin,
+            "acos" => Func::Acos,
+            "atan" => Func::Atan,
+            "sinh" => Func::Sinh,
+            "cosh" => Func::Cosh,
+            "tanh" => Func::Tanh,
+            "heaviside" => Func::Heaviside,
+            "dirac" => Func::Dirac,
+            _ => return None,
+        })
+    }
+}
+
+/// Named constants.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Constant {
+    /// π
+    Pi,
+    /// e, the base of natural logarithms
+    E,
+    /// the imaginary unit
+    I,
+}
+
+/// A node. Fields are reached only through `Expr`'s accessors.
+#[derive(Debug, PartialEq, Eq, Hash)]
+pub enum Node {
+    /// A number.
+    Num(Number),
+    /// A constant.
+    Const(Constant),
+    /// A symbol.
+    Sym(Rc<str>),
+    /// A sum of at least two terms, sorted, no two alike, no nested sums.
+    Add(Vec<Expr>),
+    /// A product of at least two factors: at most one number (first), then
+    /// sorted factors with distinct bases, no nested products.
+    Mul(Vec<Expr>),
+    /// `base ^ exponent`, exponent not 0 or 1.
+    Pow(Expr, Expr),
+    /// A known function applied to its arguments.
+    Call(Func, Vec<Expr>),
+}
+
+/// An expression in canonical form.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Expr(Rc<Node>);
+
+impl Expr {
+    /// The node.
+    pub fn node(&self) -> &Node {
+        &self.0
+    }
+
+    /// A number.
+    pub fn num(n: Number) -> Expr {
+        Expr(Rc::new(Node::Num(n)))
+    }
+
+    /// An exact integer.
+    pub fn int(n: i64) -> Expr {
+        Expr::num(Number::int(n))
+    }
+
+    /// An exact fraction.
+    pub fn frac(n: i64, d: i64) -> Expr {
+        Expr::num(Number::frac(n, d))
+    }
+
+    /// A symbol.
+    pub fn sym(name: &str) -> Expr {
+        Expr(Rc::new(Node::Sym(Rc::from(name))))
+    }
+
+    /// A constant.
+    pub fn constant(c: Constant) -> Expr {
+        Expr(Rc::new(Node::Const(c)))
+    }
+
+    /// The number, if this is one.
+    pub fn as_number(&self) -> Option<&Number> {
+        match self.node() {
+            Node::Num(n) => Some(n),
+            _ => None,
+        }
+    }
+
+    /// Whether this is exactly the number `v`.
+    pub fn is_int(&self, v: i64) -> bool {
+        self.as_number().and_then(Number::as_i64) == Some(v)
+    }
+
+    /// `a + b`.
+    pub fn plus(&self, other: &Expr) -> Expr {
+        Expr::add(vec![self.clone(), other.clone()])
+    }
+
+    /// `a * b`.
+    pub fn times(&self, other: &Expr) -> Expr {
+        Expr::mul(vec![self.clone(), other.clone()])
+    }
+
+    /// `-a`.
+    pub fn negate(&self) -> Expr {
+        Expr::mul(vec![Expr::int(-1), self.clone()])
+    }
+
+    /// `a - b`.
+    pub fn minus(&self, other: &Expr) -> Expr {
+        self.plus(&other.negate())
+    }
+
+    /// `a / b`.
+    pub fn divide(&self, other: &Expr) -> Expr {
+        self.times(&Expr::pow(other.clone(), Expr::int(-1)))
+    }
+
+    /// A canonical sum.
+    pub fn add(terms: Vec<Expr>) -> Expr {
+        let mut constant = Number::int(0);
+        let mut pairs: Vec<(Expr, Number)> = Vec::new();
+        let mut pending = terms;
+        while let Some(t) = pending.pop() {
+            match t.node() {
+                Node::Add(inner) => pending.extend(inner.iter().cloned()),
+                Node::Num(n) => constant = constant.add(n),
+                _ => {
+                    let (c, rest) = t.split_coefficient();
+                    pairs.push((rest, c));
+                }
+            }
+        }
+        pairs.sort_by(|a, b| a.0.cmp_canonical(&b.0));
+        let mut out: Vec<Expr> = Vec::with_capacity(pairs.len() + 1);
+        let mut i = 0;
+        while i < pairs.len() {
+            let mut c = pairs[i].1.clone();
+            let mut j = i + 1;
+            while j < pairs.len() && pairs[j].0 == pairs[i].0 {
+                c = c.add(&pairs[j].1);
+                j += 1;
+            }
+            if !c.is_zero() || !c.is_exact() {
+                out.push(Expr::with_coefficient(c, &pairs[i].0));
+            }
+            i = j;
+        }
+        if !constant.is_zero() || (!constant.is_exact() && out.is_empty()) {
+            out.push(Expr::num(constant));
+        }
+        out.sort_by(|a, b| a.cmp_canonical(b));
+        match out.len() {
+            0 => Expr::int(0),
+            1 => out.pop().unwrap_or_else(|| Expr::int(0)),
+            _ => Expr(Rc::new(Node::Add(out))),
+        }
+    }
+
+    /// Split a term into its numeric coefficient and the rest
+    /// (`3*x*y` → (3, `x*y`); `x` → (1, `x`)).
+    pub fn split_coefficient(&self) -> (Number, Expr) {
+        match self.node() {
+            Node::Num(n) => (n.clone(), Expr::int(1)),
+            Node::Mul(f) => match f[0].node() {
+                Node::Num(n) => {
+                    let rest = if f.len() == 2 {
+                        f[1].clone()
+                    } else {
+                        Expr(Rc::new(Node::Mul(f[1..].to_vec())))
+                    };
+                    (n.clone(), rest)
+                }
+                _ => (Number::int(1), self.clone()),
+            },
+            _ => (Number::int(1), self.clone()),
+        }
+    }
+
+    /// `c * rest` where `rest` is canonical and has no coefficient.
+    fn with_coefficient(c: Number, rest: &Expr) -> Expr {
+        if c.is_one() && c.is_exact() {
+            return rest.clone();
+        }
+        if rest.is_int(1) {
+            return Expr::num(c);
+        }
+        let mut factors = vec![Expr::num(c)];
+        match rest.node() {
+            Node::Mul(f) => factors.extend(f.iter().cloned()),
+            _ => factors.push(rest.clone()),
+        }
+        Expr(Rc::new(Node::Mul(factors)))
+    }
+
+    /// Split a factor into base and exponent (`x^2` → (`x`, 2); `x` → (`x`, 1)).
+    pub fn split_power(&self) -> (Expr, Expr) {
+        match self.node() {
+            Node::Pow(b, e) => (b.clone(), e.clone()),
+            _ => (self.clone(), Expr::int(1)),
+        }
+    }
+
+    /// A canonical product.
+    pub fn mul(factors: Vec<Expr>) -> Expr {
+        let mut coefficient = Number::int(1);
+        let mut pairs: Vec<(Expr, Expr)> = Vec::new();
+        let mut pending = factors;
+        while let Some(f) = pending.pop() {
+            match f.node() {
+                Node::Mul(inner) => pending.extend(inner.iter().cloned()),
+                Node::Num(n) => coefficient = coefficient.mul(n),
+                _ => pairs.push(f.split_power()),
+            }
+        }
+        if coefficient.is_zero() && coefficient.is_exact() {
+            return Expr::int(0);
+        }
+        // Surds with the same root multiply under it: sqrt(2)*sqrt(6) = sqrt(12).
+        let mut surds: Vec<(Number, Number)> = Vec::new();
+        pairs.retain(|(b, e)| match (b.as_number(), e.as_number()) {
+            (Some(bn), Some(en)) if bn.is_exact() && en.is_exact() && en.as_i64().is_none() => {
+                match surds.iter_mut().find(|(_, x)| x == en) {
+                    Some(slot) => slot.0 = slot.0.mul(bn),
+                    None => surds.push((bn.clone(), en.clone())),
+                }
+                false
+            }
+            _ => true,
+        });
+        for (b, e) in surds {
+            let p = Expr::pow(Expr::num(b), Expr::num(e));
+            match p.node() {
+                Node::Num(n) => coefficient = coefficient.mul(n),
+                Node::Mul(f) => {
+                    for x in f {
+                        match x.node() {
+                            Node::Num(n) => coefficient = coefficient.mul(n),
+                            _ => pairs.push(x.split_power()),
+                        }
+                    }
+                }
+                _ => pairs.push(p.split_power()),
+            }
+        }
+        pairs.sort_by(|a, b| a.0.cmp_canonical(&b.0));
+        let mut out: Vec<Expr> = Vec::with_capacity(pairs.len());
+        let mut i = 0;
+        while i < pairs.len() {
+            let mut exps = vec![pairs[i].1.clone()];
+            let mut j = i + 1;
+            while j < pairs.len() && pairs[j].0 == pairs[i].0 {
+                exps.push(pairs[j].1.clone());
+                j += 1;
+            }
+            let e = if exps.len() == 1 {
+                exps.pop().unwrap_or_else(|| Expr::int(1))
+            } else {
+                Expr::add(exps)
+            };
+            let p = Expr::pow(pairs[i].0.clone(), e);
+            match p.node() {
+                Node::Num(n) => coefficient = coefficient.mul(n),
+                Node::Mul(inner) => {
+                    // A power that split (surds: 12^(1/2) = 2*3^(1/2)).
+                    for f in inner {
+                        match f.node() {
+                            Node::Num(n) => coefficient = coefficient.mul(n),
+                            _ => out.push(f.clone()),
+                        }
+                    }
+                }
+                _ => out.push(p),
+            }
+            i = j;
+        }
+        if coefficient.is_zero() && coefficient.is_exact() {
+            return Expr::int(0);
+        }
+        out.sort_by(|a, b| a.cmp_canonical(b));
+        // Factors that split could repeat a base; merge once more.
+        if out
+            .windows(2)
+            .any(|w| w[0].split_power().0 == w[1].split_power().0)
+        {
+            let mut again = out;
+            again.push(Expr::num(coefficient));
+            return Expr::mul(again);
+        }
+        if out.is_empty() {
+            return Expr::num(coefficient);
+        }
+        if coefficient.is_one() && coefficient.is_exact() && out.len() == 1 {
+            return out.pop().unwrap_or_else(|| Expr::int(1));
+        }
+        if !(coefficient.is_one() && coefficient.is_exact()) {
+            out.insert(0, Expr::num(coefficient));
+        }
+        Expr(Rc::new(Node::Mul(out)))
+    }
+
+    /// A canonical power.
+    pub fn pow(base: Expr, exponent: Expr) -> Expr {
+        if exponent.is_int(0) {
+            return Expr::int(1);
+        }
+        if exponent.is_int(1) {
+            return base;
+        }
+        if base.is_int(1) {
+            return Expr::int(1);
+        }
+        if let (Node::Num(b), Node::Num(e)) = (base.node(), exponent.node()) {
+            if let Some(n) = e.as_i64() {
+                if let Some(v) = b.powi(n) {
+                    return Expr::num(v);
+                }
+            } else if let (Some(br), Some(er)) = (b.as_rational(), e.as_rational()) {
+                if let Some(e) = rational_power(br, er) {
+                    return e;
+                }
+            } else if !b.is_exact() || !e.is_exact() {
+                return Expr::num(Number::float(b.to_f64().powf(e.to_f64())));
+            }
+        }
+        match base.node() {
+            // (x^a)^n = x^(a*n) for integer n.
+            Node::Pow(b, a) if exponent.as_number().and_then(Number::as_i64).is_some() => {
+                return Expr::pow(b.clone(), a.times(&exponent));
+            }
+            // (a*b)^n = a^n * b^n for integer n.
+            Node::Mul(f) if exponent.as_number().and_then(Number::as_i64).is_some() => {
+                return Expr::mul(
+                    f.iter()
+                        .map(|x| Expr::pow(x.clone(), exponent.clone()))
+                        .collect(),
+                );
+            }
+            Node::Const(Constant::I) => {
+                if let Some(n) = exponent.as_number().and_then(Number::as_i64) {
+                    return match n.rem_euclid(4) {
+                        0 => Expr::int(1),
+                        1 => base,
+                        2 => Expr::int(-1),
+                        _ => Expr::constant(Constant::I).negate(),
+                    };
+                }
+            }
+            _ => {}
+        }
+        Expr(Rc::new(Node::Pow(base, exponent)))
+    }
+
+    /// A function call, with exact values at exact points folded
+    /// (`sin(0)`, `cos(pi)`, `exp(0)`, `log(1)`, `exp(log(x))`).
+    pub fn call(f: Func, args: Vec<Expr>) -> Expr {
+        if let [x] = args.as_slice() {
+            if let Some(v) = exact_value(f, x) {
+                return v;
+            }
+        }
+        Expr(Rc::new(Node::Call(f, args)))
+    }
+
+    /// The total order of canonical forms: numbers, constants, symbols,
+    /// powers and products by their bases, sums, calls.
+    pub fn cmp_canonical(&self, other: &Expr) -> Ordering {
+        fn rank(n: &Node) -> u8 {
+            match n {
+                Node::Num(_) => 0,
+                Node::Const(_) => 1,
+                Node::Sym(_) => 2,
+                Node::Pow(..) => 2,
+                Node::Mul(_) => 3,
+                Node::Add(_) => 4,
+                Node::Call(..) => 5,
+            }
+        }
+        match (self.node(), other.node()) {
+            (Node::Num(a), Node::Num(b)) => a
+                .to_f64()
+                .partial_cmp(&b.to_f64())
+                .unwrap_or(Ordering::Equal)
+                .then_with(|| a.is_exact().cmp(&b.is_exact())),
+            (Node::Const(a), Node::Const(b)) => a.cmp(b),
+            (Node::Sym(a), Node::Sym(b)) => a.cmp(b),
+            // A power sorts with its base, then by exponent.
+            (Node::Pow(..), _) | (_, Node::Pow(..))
+                if matches!(self.node(), Node::Sym(_) | Node::Pow(..))
+                    && matches!(other.node(), Node::Sym(_) | Node::Pow(..)) =>
+            {
+                let (ba, ea) = self.split_power();
+                let (bb, eb) = other.split_power();
+                if ba == *self && bb == *other {
+                    return Ordering::Equal;
+                }
+                ba.cmp_canonical(&bb).then_with(|| ea.cmp_canonical(&eb))
+            }
+            (Node::Add(a), Node::Add(b)) | (Node::Mul(a), Node::Mul(b)) => cmp_lists(a, b),
+            (Node::Call(f, a), Node::Call(g, b)) => f.cmp(g).then_with(|| cmp_lists(a, b)),
+            (a, b) => rank(a).cmp(&rank(b)),
+        }
+    }
+}
+
+fn cmp_lists(a: &[Expr], b: &[Expr]) -> Ordering {
+    for (x, y) in a.iter().zip(b) {
+        let o = x.cmp_canonical(y);
+        if o != Ordering::Equal {
+            return o;
+        }
+    }
+    a.len().cmp(&b.len())
+}
+
+/// `b^(p/q)` for rationals, as `c * n^(1/q)` with `c` rational and `n` an
+/// integer free of q-th powers (`12^(1/2)` → `2*3^(1/2)`, `3^(-1/2)` →
+/// `3^(1/2)/3`, `2^(3/2)` → `2*2^(1/2)`, `4^(1/2)` → `2`); `None` for
+/// negative bases, large roots or huge numbers.
+fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
+    if b.is_negative() || b.is_zero() || e.denom() > &BigInt::from(12) {
+        return None;
+    }
+    let q = e.denom().to_i64()?;
+    let p = e.numer().to_i64()?;
+    let whole = p.div_euclid(q);
+    let r = p.rem_euclid(q); // 0 < r < q
+    let coefficient = Number::Rational(b.clone()).powi(whole)?;
+    let m = Number::Rational(b.clone()).powi(r)?;
+    let m = m.as_rational()?.clone();
+    // m^(1/q) = (n * d^(q-1))^(1/q) / d for m = n/d.
+    let n = m.numer() * num_traits::pow::Pow::pow(m.denom(), (q - 1) as u32);
+    let (outside, inside) = extract_root(&n, q as u32)?;
+    let c = coefficient.mul(&Number::Rational(BigRational::new(
+        outside,
+        m.denom().clone(),
+    )));
+    if inside.is_one() {
+        return Some(Expr::num(c));
+    }
+    let surd = Expr(Rc::new(Node::Pow(
+        Expr::num(Number::Rational(BigRational::from_integer(inside))),
+        Expr::frac(1, q),
+    )));
+    Some(Expr::with_coefficient(c, &surd))
+}
+
+/// `n = outside^q * inside` with `inside` free of q-th powers of primes up
+/// to 10 000 (`None` for numbers too large to factor that way).
+fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
+    if n.bits() > 200 {
+        return None;
+    }
+    let mut inside = n.clone();
+    let mut outside = BigInt::one();
+    let mut p = BigInt::from(2);
+    let limit = BigInt::from(10_000);
+    while p <= limit && &p * &p <= inside {
+        let pq = num_traits::pow::Pow::pow(&p, q);
+        while (&inside % &pq).is_zero() {
+            inside /= &pq;
+            outside *= &p;
+        }
+        p += 1;
+    }
+    Some((outside, inside))
+}
+
+/// Exact values of functions at exact points.
+fn exact_value(f: Func, x: &Expr) -> Option<Expr> {
+    let pi = Expr::constant(Constant::Pi);
+    let zero = x.is_int(0);
+    match f {
+        Func::Sin | Func::Tan | Func::Sinh | Func::Tanh | Func::Asin | Func::Atan if zero => {
+            Some(Expr::int(0))
+        }
+        Func::Cos | Func::Exp | Func::Cosh if zero => Some(Expr::int(1)),
+        Func::Log if x.is_int(1) => Some(Expr::int(0)),
+        Func::Exp => match x.node() {
+            Node::Call(Func::Log, a) if a.len() == 1 => Some(a[0].clone()),
+            _ => None,
+        },
+        Func::Log => match x.node() {
+            Node::Call(Func::Exp, a) if a.len() == 1 => Some(a[0].clone()),
+            Node::Const(Constant::E) => Some(Expr::int(1)),
+            _ => None,
+        },
+        Func::Sin | Func::Cos => {
+            // x = (p/q)*pi with small q: the values every textbook lists.
+            let (c, rest) = x.split_coefficient();
+            if rest != pi {
+                return None;
+            }
+            let r = c.as_rational()?;
+            let q = r.denom().to_i64()?;
+            let p = r.numer().mod_floor(&(2 * r.denom())).to_i64()?;
+            let (num, den) = (p, q); // angle = num/den * pi in [0, 2pi)
+            let sixths = if 6 % den == 0 {
+                Some(num * (6 / den))
+            } else {
+                None
+            };
+            let quarters = if 4 % den == 0 {
+                Some(num * (4 / den))
+            } else {
+                None
+            };
+            // cos(x) = sin(x + pi/2): three sixths, or two quarters, on.
+            match f {
+                Func::Sin => sixths
+                    .and_then(sin_sixths)
+                    .or_else(|| quarters.and_then(sin_quarters)),
+                _ => sixths
+                    .and_then(|k| sin_sixths((k + 3).rem_euclid(12)))
+                    .or_else(|| quarters.and_then(|k| sin_quarters((k + 2).rem_euclid(8)))),
+            }
+        }
+        Func::Abs => match x.node() {
+            Node::Num(n) if n.is_exact() => {
+                Some(Expr::num(if n.is_negative() { n.neg() } else { n.clone() }))
+            }
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+use num_integer::Integer;
+
+/// sin(k*pi/6) for k in 0..12.
+fn sin_sixths(k: i64) -> Option<Expr> {
+    let half = Expr::frac(1, 2);
+    let root3 = Expr::pow(Expr::int(3), Expr::frac(1, 2)).times(&half);
+    Some(match k.rem_euclid(12) {
+        0 | 6 => Expr::int(0),
+        1 | 5 => half,
+        2 | 4 => root3,
+        3 => Expr::int(1),
+        7 | 11 => half.negate(),
+        8 | 10 => root3.negate(),
+        9 => Expr::int(-1),
+        _ => return None,
+    })
+}
+
+/// sin(k*pi/4) for k in 0..8.
+fn sin_quarters(k: i64) -> Option<Expr> {
+    let r = Expr::pow(Expr::int(2), Expr::frac(1, 2)).times(&Expr::frac(1, 2));
+    Some(match k.rem_euclid(8) {
+        0 | 4 => Expr::int(0),
+        1 | 3 => r,
+        2 => Expr::int(1),
+        5 | 7 => r.negate(),
+        6 => Expr::int(-1),
+        _ => return None,
+    })
+}
+
+impl Expr {
+    /// The value at a point (symbols looked up by `lookup`), as `f64`.
+    pub fn eval_f64(&self, lookup: &dyn Fn(&str) -> Option<f64>) -> Option<f64> {
+        Some(match self.node() {
+            Node::Num(n) => n.to_f64(),
+            Node::Const(Constant::Pi) => std::f64::consts::PI,
+            Node::Const(Constant::E) => std::f64::consts::E,
+            Node::Const(Constant::I) => return None,
+            Node::Sym(s) => lookup(s)?,
+            Node::Add(t) => t.iter().map(|x| x.eval_f64(lookup)).sum::<Option<f64>>()?,
+            Node::Mul(f) => f
+                .iter()
+                .map(|x| x.eval_f64(lookup))
+                .product::<Option<f64>>()?,
+            Node::Pow(b, e) => b.eval_f64(lookup)?.powf(e.eval_f64(lookup)?),
+            Node::Call(f, a) => {
+                let x = a.first()?.eval_f64(lookup)?;
+                match f {
+                    Func::Sin => x.sin(),
+                    Func::Cos => x.cos(),
+                    Func::Tan => x.tan(),
+                    Func::Exp => x.exp(),
+                    Func::Log => x.ln(),
+                    Func::Abs => x.abs(),
+                    Func::Sign => x.signum(),
+                    Func::Asin => x.asin(),
+                    Func::Acos => x.acos(),
+                    Func::Atan => x.atan(),
+                    Func::Sinh => x.sinh(),
+                    Func::Cosh => x.cosh(),
+                    Func::Tanh => x.tanh(),
+                    Func::Heaviside => {
+                        if x > 0.0 {
+                            1.0
+                        } else if x < 0.0 {
+                            0.0
+                        } else {
+                            0.5
+                        }
+                    }
+                    Func::Dirac => {
+                        if x == 0.0 {
+                            f64::INFINITY
+                        } else {
+                            0.0
+                        }
+                    }
+                }
+            }
+        })
+    }
+}

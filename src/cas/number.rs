@@ -1,0 +1,208 @@
+//! Exact and inexact numbers of the algebra.
+//!
+//! Owns: `Number` — an exact big rational, or an inexact `f64` kept as its
+//! own kind so that it never mixes silently with exact values (a float in
+//! an operation makes the result a float, visibly), and the conversion of
+//! a typed decimal to the rational MATLAB's `sym` gives it (`0.4/1000` →
+//! `1/2500`). It must not know about expressions.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+/// Largest exponent an exact power may have (`2^(10^10)` is refused).
+pub const MAX_EXACT_EXPONENT: u64 = 10_000;
+
+/// A number in an expression.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Number {
+    /// Exact.
+    Rational(BigRational),
+    /// Inexact, stored by its bits so that `Eq`/`Hash` are total.
+    Float(u64),
+}
+
+impl Number {
+    /// An exact integer.
+    pub fn int(n: i64) -> Number {
+        Number::Rational(BigRational::from_integer(BigInt::from(n)))
+    }
+
+    /// An exact fraction `n/d` (`d` non-zero).
+    pub fn frac(n: i64, d: i64) -> Number {
+        if d == 0 {
+            return Number::float(f64::NAN);
+        }
+        Number::Rational(BigRational::new(BigInt::from(n), BigInt::from(d)))
+    }
+
+    /// An inexact value.
+    pub fn float(v: f64) -> Number {
+        // One NaN and one zero, so that equal-looking floats are equal.
+        let v = if v.is_nan() {
+            f64::NAN
+        } else if v == 0.0 {
+            0.0
+        } else {
+            v
+        };
+        Number::Float(v.to_bits())
+    }
+
+    /// The value as an `f64` (rationals rounded).
+    pub fn to_f64(&self) -> f64 {
+        match self {
+            Number::Rational(r) => rational_to_f64(r),
+            Number::Float(b) => f64::from_bits(*b),
+        }
+    }
+
+    /// Whether exact.
+    pub fn is_exact(&self) -> bool {
+        matches!(self, Number::Rational(_))
+    }
+
+    /// Whether exactly zero.
+    pub fn is_zero(&self) -> bool {
+        match self {
+            Number::Rational(r) => r.is_zero(),
+            Number::Float(b) => f64::from_bits(*b) == 0.0,
+        }
+    }
+
+    /// Whether exactly one.
+    pub fn is_one(&self) -> bool {
+        match self {
+            Number::Rational(r) => r.is_one(),
+            Number::Float(b) => f64::from_bits(*b) == 1.0,
+        }
+    }
+
+    /// Whether negative.
+    pub fn is_negative(&self) -> bool {
+        match self {
+            Number::Rational(r) => r.is_negative(),
+            Number::Float(b) => f64::from_bits(*b) < 0.0,
+        }
+    }
+
+    /// The exact rational, if exact.
+    pub fn as_rational(&self) -> Option<&BigRational> {
+        match self {
+            Number::Rational(r) => Some(r),
+            Number::Float(_) => None,
+        }
+    }
+
+    /// The value as a small integer, when it is one exactly.
+    pub fn as_i64(&self) -> Option<i64> {
+        match self {
+            Number::Rational(r) if r.is_integer() => r.to_integer().to_i64(),
+            _ => None,
+        }
+    }
+
+    /// `a + b` (inexact when either is).
+    pub fn add(&self, other: &Number) -> Number {
+        match (self, other) {
+            (Number::Rational(a), Number::Rational(b)) => Number::Rational(a + b),
+            _ => Number::float(self.to_f64() + other.to_f64()),
+        }
+    }
+
+    /// `a * b`.
+    pub fn mul(&self, other: &Number) -> Number {
+        match (self, other) {
+            (Number::Rational(a), Number::Rational(b)) => Number::Rational(a * b),
+            _ => Number::float(self.to_f64() * other.to_f64()),
+        }
+    }
+
+    /// `-a`.
+    pub fn neg(&self) -> Number {
+        match self {
+            Number::Rational(a) => Number::Rational(-a),
+            Number::Float(_) => Number::float(-self.to_f64()),
+        }
+    }
+
+    /// `a ^ n` for an integer `n`, exactly when possible; `None` when the
+    /// result would be exact but too large, or `0 ^ -n`.
+    pub fn powi(&self, n: i64) -> Option<Number> {
+        match self {
+            Number::Rational(a) => {
+                if n.unsigned_abs() > MAX_EXACT_EXPONENT {
+                    return None;
+                }
+                if a.is_zero() && n < 0 {
+                    return None;
+                }
+                let bits = a.numer().bits().max(a.denom().bits());
+                if bits.saturating_mul(n.unsigned_abs()) > 1_000_000 {
+                    return None;
+                }
+                Some(Number::Rational(num_traits::pow::Pow::pow(a, n as i32)))
+            }
+            Number::Float(_) => Some(Number::float(self.to_f64().powi(n as i32))),
+        }
+    }
+
+    /// The exact rational a double stands for, as MATLAB's `sym` reads
+    /// it: the fraction with the smallest denominator that rounds to the
+    /// same double (`0.1` → `1/10`, `1/3` → `1/3`, `0.4/1000` → `1/2500`),
+    /// found among the continued-fraction convergents; the exact binary
+    /// value when none is found.
+    pub fn from_decimal(v: f64) -> Number {
+        if !v.is_finite() {
+            return Number::float(v);
+        }
+        let exact = || match BigRational::from_float(v) {
+            Some(r) => Number::Rational(r),
+            None => Number::float(v),
+        };
+        if v.fract() == 0.0 {
+            return exact();
+        }
+        let (mut p0, mut q0) = (BigInt::one(), BigInt::zero());
+        let (mut p1, mut q1) = (BigInt::from(v.floor() as i64), BigInt::one());
+        let Some(mut x) = BigRational::from_float(v) else {
+            return Number::float(v);
+        };
+        for _ in 0..64 {
+            let candidate = BigRational::new(p1.clone(), q1.clone());
+            if rational_to_f64(&candidate) == v {
+                return Number::Rational(candidate);
+            }
+            let frac = &x - x.floor();
+            if frac.is_zero() {
+                break;
+            }
+            x = frac.recip();
+            let a = x.floor().to_integer();
+            let p2 = &a * &p1 + &p0;
+            let q2 = &a * &q1 + &q0;
+            p0 = std::mem::replace(&mut p1, p2);
+            q0 = std::mem::replace(&mut q1, q2);
+        }
+        exact()
+    }
+}
+
+/// A big rational as the nearest `f64` (through its numerator and
+/// denominator, scaled so neither overflows).
+pub fn rational_to_f64(r: &BigRational) -> f64 {
+    if let (Some(n), Some(d)) = (r.numer().to_f64(), r.denom().to_f64()) {
+        if n.is_finite() && d.is_finite() && d != 0.0 {
+            return n / d;
+        }
+    }
+    // Huge parts: shift both to about 60 bits first.
+    let shift = r.numer().bits().max(r.denom().bits()).saturating_sub(60) as i64;
+    let n = (r.numer() >> shift.max(0) as usize)
+        .to_f64()
+        .unwrap_or(f64::NAN);
+    let d = (r.denom() >> shift.max(0) as usize)
+        .to_f64()
+        .unwrap_or(f64::NAN);
+    n / d
+}
