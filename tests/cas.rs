@@ -239,3 +239,45 @@ fn construction_is_idempotent() {
         assert_eq!(rebuilt, e, "{}", to_matlab(&e));
     }
 }
+
+fn parse(text: &str) -> Expr {
+    let ast = odelab::syntax::parse_expression_at(text, 0)
+        .unwrap_or_else(|e| panic!("{text:?} does not parse: {}", e.message));
+    odelab::cas::lower(&ast).unwrap_or_else(|e| panic!("{text:?} does not lower: {e}"))
+}
+
+#[test]
+fn printed_forms_parse_back_to_the_same_expression() {
+    let mut rng = Rng(7);
+    for _ in 0..20000 {
+        let (e, _) = random_expr(&mut rng, 5);
+        let text = to_matlab(&e);
+        assert_eq!(parse(&text), e, "{text}");
+    }
+}
+
+#[test]
+fn typed_answers_lower_to_canonical_forms() {
+    // Different ways a student writes the same answer meet in one Expr.
+    assert_eq!(parse("1.5*sin(4*t)"), parse("3/2*sin(4*t)"));
+    assert_eq!(parse("(3*sin(4*t))/2"), parse("3/2*sin(4*t)"));
+    assert_eq!(parse("x+1"), parse("1+x"));
+    assert_eq!(parse("0.4/1000"), Expr::frac(1, 2500));
+    assert_eq!(parse("sqrt(12)"), parse("2*sqrt(3)"));
+    assert_eq!(parse("1/sqrt(3)"), parse("sqrt(3)/3"));
+    assert_eq!(parse("cos(pi)"), Expr::int(-1));
+    assert_eq!(parse("x*x*x"), parse("x^3"));
+    assert_eq!(parse("2^3^2"), Expr::int(64));
+    assert_eq!(parse("-2^2"), Expr::int(-4));
+    check(&parse("exp(-t)*cos(2*t) + 0"), "exp(-t)*cos(2*t)");
+    assert!(odelab::cas::lower(
+        &odelab::syntax::parse_expression_at("x == 1", 0)
+            .unwrap_or_else(|e| panic!("{}", e.message))
+    )
+    .is_err());
+    assert!(odelab::cas::lower(
+        &odelab::syntax::parse_expression_at("foo(x)", 0)
+            .unwrap_or_else(|e| panic!("{}", e.message))
+    )
+    .is_err());
+}

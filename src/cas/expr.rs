@@ -375,6 +375,24 @@ impl Expr {
         if out.is_empty() {
             return Expr::num(coefficient);
         }
+        // A number times a product with a sum in it goes into the (first)
+        // sum: `-(y - x)` is `x - y` and `-3*(a + b)/c` is `(-3*a - 3*b)/c`,
+        // so a product holding a sum never has a separate coefficient and
+        // the form is unique.
+        if !(coefficient.is_one() && coefficient.is_exact()) {
+            if let Some(k) = out.iter().position(|f| matches!(f.node(), Node::Add(_))) {
+                if let Node::Add(terms) = out[k].node() {
+                    let c = Expr::num(coefficient);
+                    let spread = Expr::add(terms.iter().map(|t| c.times(t)).collect());
+                    out[k] = spread;
+                    return if out.len() == 1 {
+                        out.pop().unwrap_or_else(|| Expr::int(0))
+                    } else {
+                        Expr::mul(out)
+                    };
+                }
+            }
+        }
         if coefficient.is_one() && coefficient.is_exact() && out.len() == 1 {
             return out.pop().unwrap_or_else(|| Expr::int(1));
         }
