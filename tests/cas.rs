@@ -281,3 +281,20 @@ fn typed_answers_lower_to_canonical_forms() {
     )
     .is_err());
 }
+
+#[test]
+fn literals_are_read_exactly() {
+    assert_eq!(
+        parse("7450580596990936989"),
+        Expr::num(
+            odelab::cas::Number::from_literal("7450580596990936989")
+                .unwrap_or_else(|| Number::int(0))
+        )
+    );
+    check(
+        &parse("7450580596990936989/134217728"),
+        "7450580596990936989/134217728",
+    );
+    check(&parse("1.5e-3"), "3/2000");
+    check(&parse("0.1 + 0.2"), "3/10");
+}

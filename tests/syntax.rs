@@ -7,7 +7,7 @@ use odelab::syntax::{parse_program, LineIndex};
 /// Print an expression with every operation parenthesised, to show structure.
 fn shape(e: &Expr) -> String {
     match e {
-        Expr::Number(v) => format!("{v}"),
+        Expr::Number(v, _) => format!("{v}"),
         Expr::Imag(v) => format!("{v}i"),
         Expr::Str(s, _) => format!("'{s}'"),
         Expr::Ident(n) => n.clone(),

@@ -50,7 +50,9 @@ pub fn lower(e: &SExpr) -> Result<Expr, LowerError> {
         span: e.span,
     };
     Ok(match &e.node {
-        Ast::Number(v) => Expr::num(Number::from_decimal(*v)),
+        Ast::Number(v, text) => {
+            Expr::num(Number::from_literal(text).unwrap_or_else(|| Number::from_decimal(*v)))
+        }
         Ast::Imag(v) => Expr::num(Number::from_decimal(*v)).times(&Expr::constant(Constant::I)),
         Ast::Ident(name) => match name.as_str() {
             "pi" => Expr::constant(Constant::Pi),

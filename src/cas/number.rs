@@ -147,6 +147,36 @@ impl Number {
         }
     }
 
+    /// The exact rational a decimal literal denotes (`1.5e-3` → 3/2000,
+    /// `7450580596990936989` exactly); `None` when it is not one.
+    pub fn from_literal(text: &str) -> Option<Number> {
+        let (mantissa, exp) = match text.split_once(['e', 'E']) {
+            Some((m, e)) => (m, e.parse::<i64>().ok()?),
+            None => (text, 0),
+        };
+        if exp.unsigned_abs() > 400 || mantissa.is_empty() {
+            return None;
+        }
+        let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+        if !int.chars().chain(frac.chars()).all(|c| c.is_ascii_digit()) {
+            return None;
+        }
+        let digits = format!("{int}{frac}");
+        let n: BigInt = if digits.is_empty() {
+            BigInt::zero()
+        } else {
+            digits.parse().ok()?
+        };
+        let shift = exp - frac.len() as i64;
+        let ten = BigInt::from(10);
+        let r = if shift >= 0 {
+            BigRational::from_integer(n * num_traits::pow::Pow::pow(&ten, shift as u32))
+        } else {
+            BigRational::new(n, num_traits::pow::Pow::pow(&ten, (-shift) as u32))
+        };
+        Some(Number::Rational(r))
+    }
+
     /// The exact rational a double stands for, as MATLAB's `sym` reads
     /// it: the fraction with the smallest denominator that rounds to the
     /// same double (`0.1` → `1/10`, `1/3` → `1/3`, `0.4/1000` → `1/2500`),

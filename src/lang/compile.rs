@@ -351,7 +351,7 @@ impl<'a> Compiler<'a> {
     fn expr_inner(&mut self, e: &SExpr) -> EvalResult<Node> {
         let span = e.span;
         Ok(match &e.node {
-            Expr::Number(v) => Node::Const(Value::Num(*v)),
+            Expr::Number(v, _) => Node::Const(Value::Num(*v)),
             Expr::Imag(v) => Node::Const(Value::complex(num_complex::Complex64::new(0.0, *v))),
             Expr::Str(s, _) => Node::Const(Value::str(s)),
             Expr::Ident(name) => match self.var_node(name, span) {

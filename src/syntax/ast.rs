@@ -4,6 +4,8 @@
 //! interpreter's values, or pest: it is what both the interpreter and the
 //! algebra's lowering read.
 
+use std::rc::Rc;
+
 use super::span::{Span, Spanned};
 
 /// An expression with its span.
@@ -114,8 +116,9 @@ pub enum Quote {
 /// An expression.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Expr {
-    /// A real number literal.
-    Number(f64),
+    /// A real number literal: its value, and its digits as written (so
+    /// that the algebra reads `7450580596990936989` or `0.1` exactly).
+    Number(f64, Rc<str>),
     /// An imaginary literal such as `4i`.
     Imag(f64),
     /// A string literal, with its quotes removed and doubled quotes undone.

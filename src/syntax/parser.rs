@@ -565,6 +565,6 @@ fn number(text: &str, span: Span) -> Result<Expr, SyntaxError> {
     Ok(if imaginary {
         Expr::Imag(value)
     } else {
-        Expr::Number(value)
+        Expr::Number(value, std::rc::Rc::from(normalised.as_str()))
     })
 }

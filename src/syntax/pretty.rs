@@ -34,7 +34,7 @@ fn write_rows(out: &mut String, rows: &[Vec<SExpr>]) {
 /// them it writes `f (x)`.
 fn write_expr(out: &mut String, e: &SExpr, bracketed: bool) {
     match &e.node {
-        Expr::Number(v) => out.push_str(&format_number(*v)),
+        Expr::Number(v, _) => out.push_str(&format_number(*v)),
         Expr::Imag(v) => {
             out.push_str(&format_number(*v));
             out.push('i');
