@@ -144,23 +144,9 @@ fn values_at_points_agree_with_floating_point() {
     assert!((v - 1.5 * (1.2f64).sin()).abs() < 1e-15);
 }
 
-/// xorshift64*, for reproducible random expressions.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        let mut x = self.0;
-        x ^= x >> 12;
-        x ^= x << 25;
-        x ^= x >> 27;
-        self.0 = x;
-        x.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-}
+#[path = "support/rng.rs"]
+mod rng;
+use rng::Rng;
 
 /// A random expression built with the constructors, and its value at
 /// x = 0.7, y = -1.3 computed directly in floating point alongside.
