@@ -13,28 +13,8 @@ fn shape(e: &Expr) -> String {
         Expr::Ident(n) => n.clone(),
         Expr::End => "end".into(),
         Expr::Colon => ":".into(),
-        Expr::Matrix(rows) => format!(
-            "[{}]",
-            rows.iter()
-                .map(|r| r
-                    .iter()
-                    .map(|x| shape(&x.node))
-                    .collect::<Vec<_>>()
-                    .join(", "))
-                .collect::<Vec<_>>()
-                .join("; ")
-        ),
-        Expr::Cell(rows) => format!(
-            "{{{}}}",
-            rows.iter()
-                .map(|r| r
-                    .iter()
-                    .map(|x| shape(&x.node))
-                    .collect::<Vec<_>>()
-                    .join(", "))
-                .collect::<Vec<_>>()
-                .join("; ")
-        ),
+        Expr::Matrix(rows) => format!("[{}]", rows_shape(rows)),
+        Expr::Cell(rows) => format!("{{{}}}", rows_shape(rows)),
         Expr::Paren(x) => shape(&x.node),
         Expr::Unary(op, x) => format!("({op:?} {})", shape(&x.node)),
         Expr::Binary(op, a, b) => {
@@ -71,6 +51,19 @@ fn shape(e: &Expr) -> String {
         Expr::AnonFn { params, body } => format!("@({}) {}", params.join(","), shape(&body.node)),
         Expr::FuncHandle(n) => format!("@{n}"),
     }
+}
+
+/// Rows of a matrix or cell literal: elements by `, `, rows by `; `.
+fn rows_shape(rows: &[Vec<odelab::syntax::ast::SExpr>]) -> String {
+    rows.iter()
+        .map(|r| {
+            r.iter()
+                .map(|x| shape(&x.node))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
 fn check(src: &str, expected: &str) {
