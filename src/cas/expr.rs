@@ -126,6 +126,11 @@ pub enum Node {
     Pow(Expr, Expr),
     /// A known function applied to its arguments.
     Call(Func, Vec<Expr>),
+    /// An unknown function of one variable, differentiated `order` times
+    /// and applied to an argument: `x(t)` is `Fun("x", 0, t)`,
+    /// `diff(x(t), t, 2)` is `Fun("x", 2, t)` and the condition `Dx(0)`
+    /// is `Fun("x", 1, 0)` (the ODE solver's unknowns).
+    Fun(Rc<str>, u32, Expr),
 }
 
 /// An expression in canonical form.
@@ -156,6 +161,11 @@ impl Expr {
     /// A symbol.
     pub fn sym(name: &str) -> Expr {
         Expr(Rc::new(Node::Sym(Rc::from(name))))
+    }
+
+    /// The `order`-th derivative of the unknown function `name`, at `arg`.
+    pub fn fun(name: &str, order: u32, arg: Expr) -> Expr {
+        Expr(Rc::new(Node::Fun(Rc::from(name), order, arg)))
     }
 
     /// A constant.
@@ -477,6 +487,7 @@ impl Expr {
                 Node::Mul(_) => 3,
                 Node::Add(_) => 4,
                 Node::Call(..) => 5,
+                Node::Fun(..) => 6,
             }
         }
         match (self.node(), other.node()) {
@@ -501,6 +512,10 @@ impl Expr {
             }
             (Node::Add(a), Node::Add(b)) | (Node::Mul(a), Node::Mul(b)) => cmp_lists(a, b),
             (Node::Call(f, a), Node::Call(g, b)) => f.cmp(g).then_with(|| cmp_lists(a, b)),
+            (Node::Fun(f, m, a), Node::Fun(g, n, b)) => f
+                .cmp(g)
+                .then_with(|| m.cmp(n))
+                .then_with(|| a.cmp_canonical(b)),
             (a, b) => rank(a).cmp(&rank(b)),
         }
     }
@@ -666,7 +681,7 @@ impl Expr {
             Node::Num(n) => n.to_f64(),
             Node::Const(Constant::Pi) => std::f64::consts::PI,
             Node::Const(Constant::E) => std::f64::consts::E,
-            Node::Const(Constant::I) => return None,
+            Node::Const(Constant::I) | Node::Fun(..) => return None,
             Node::Sym(s) => lookup(s)?,
             Node::Add(t) => t.iter().map(|x| x.eval_f64(lookup)).sum::<Option<f64>>()?,
             Node::Mul(f) => f
@@ -709,5 +724,96 @@ impl Expr {
                 }
             }
         })
+    }
+}
+
+impl Expr {
+    /// The operands of this node, in order (empty for leaves).
+    pub fn children(&self) -> Vec<Expr> {
+        match self.node() {
+            Node::Num(_) | Node::Const(_) | Node::Sym(_) => Vec::new(),
+            Node::Add(v) | Node::Mul(v) | Node::Call(_, v) => v.clone(),
+            Node::Pow(b, e) => vec![b.clone(), e.clone()],
+            Node::Fun(_, _, a) => vec![a.clone()],
+        }
+    }
+
+    /// The same kind of node over new operands, through the canonical
+    /// constructors (the one rebuild every traversal uses).
+    pub fn with_children(&self, mut children: Vec<Expr>) -> Expr {
+        match self.node() {
+            Node::Num(_) | Node::Const(_) | Node::Sym(_) => self.clone(),
+            Node::Add(_) => Expr::add(children),
+            Node::Mul(_) => Expr::mul(children),
+            Node::Pow(..) => {
+                let e = children.pop().unwrap_or_else(|| Expr::int(1));
+                let b = children.pop().unwrap_or_else(|| Expr::int(1));
+                Expr::pow(b, e)
+            }
+            Node::Call(f, _) => Expr::call(*f, children),
+            Node::Fun(name, order, _) => {
+                let a = children.pop().unwrap_or_else(|| Expr::int(0));
+                Expr::fun(name, *order, a)
+            }
+        }
+    }
+
+    /// Rebuild bottom-up, replacing each node by `f` of it (children first).
+    pub fn map_bottom_up(&self, f: &mut dyn FnMut(Expr) -> Expr) -> Expr {
+        let children = self.children();
+        let rebuilt = if children.is_empty() {
+            self.clone()
+        } else {
+            let new: Vec<Expr> = children.iter().map(|c| c.map_bottom_up(f)).collect();
+            if new == children {
+                self.clone()
+            } else {
+                self.with_children(new)
+            }
+        };
+        f(rebuilt)
+    }
+
+    /// Whether the symbol `name` does not occur (nor an unknown function
+    /// of that name).
+    pub fn free_of(&self, name: &str) -> bool {
+        match self.node() {
+            Node::Sym(s) => &**s != name,
+            Node::Fun(f, _, a) => &**f != name && a.free_of(name),
+            _ => self.children().iter().all(|c| c.free_of(name)),
+        }
+    }
+
+    /// The symbols that occur, sorted and without repeats.
+    pub fn symbols(&self) -> Vec<Rc<str>> {
+        fn walk(e: &Expr, out: &mut Vec<Rc<str>>) {
+            match e.node() {
+                Node::Sym(s) => out.push(s.clone()),
+                _ => e.children().iter().for_each(|c| walk(c, out)),
+            }
+        }
+        let mut out = Vec::new();
+        walk(self, &mut out);
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    /// The symbol's name, if this is one.
+    pub fn as_symbol(&self) -> Option<&str> {
+        match self.node() {
+            Node::Sym(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// Whether an exact or inexact zero.
+    pub fn is_zero(&self) -> bool {
+        self.as_number().is_some_and(Number::is_zero)
+    }
+
+    /// Number of nodes (the size budgets and "shorter form" choices use it).
+    pub fn size(&self) -> usize {
+        1 + self.children().iter().map(Expr::size).sum::<usize>()
     }
 }

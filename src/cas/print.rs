@@ -177,6 +177,32 @@ fn write_atom(out: &mut String, e: &Expr) {
             }
             out.push(')');
         }
+        Node::Fun(name, order, arg) => match (order, arg.as_symbol()) {
+            (0, _) => {
+                out.push_str(name);
+                out.push('(');
+                write_sum(out, arg);
+                out.push(')');
+            }
+            (n, Some(v)) => {
+                out.push_str(&format!("diff({name}({v}), {v}"));
+                if *n > 1 {
+                    out.push_str(&format!(", {n}"));
+                }
+                out.push(')');
+            }
+            // A derivative at a point: the legacy condition notation.
+            (n, None) => {
+                out.push('D');
+                if *n > 1 {
+                    out.push_str(&n.to_string());
+                }
+                out.push_str(name);
+                out.push('(');
+                write_sum(out, arg);
+                out.push(')');
+            }
+        },
         _ => write_sum(out, e),
     }
 }
