@@ -436,7 +436,42 @@ impl Expr {
                 return Expr::num(Number::float(b.to_f64().powf(e.to_f64())));
             }
         }
+        let integer_exponent = exponent.as_number().and_then(Number::as_i64);
         match base.node() {
+            // (x^(2k))^r = abs(x)^(2k*r) when 2k*r is an integer (symbols
+            // are real): sqrt(x^2) = abs(x).
+            Node::Pow(b, a) if integer_exponent.is_none() => {
+                if let (Some(k), Some(r)) = (
+                    a.as_number().and_then(Number::as_i64),
+                    exponent.as_number().and_then(Number::as_rational),
+                ) {
+                    let product = r * BigRational::from_integer(BigInt::from(k));
+                    if k % 2 == 0 && product.is_integer() {
+                        let abs = Expr::call(Func::Abs, vec![b.clone()]);
+                        return Expr::pow(abs, Expr::num(Number::Rational(product)));
+                    }
+                }
+            }
+            // A sum to an integer power leads with a positive term:
+            // (y - x)^2 = (x - y)^2 and 1/(-a - 1) = -1/(a + 1).
+            Node::Add(terms) if integer_exponent.is_some() => {
+                // The lead is chosen by the terms without their coefficients,
+                // an order that negation does not change.
+                let lead = terms
+                    .iter()
+                    .filter(|t| t.as_number().is_none())
+                    .map(Expr::split_coefficient)
+                    .min_by(|a, b| a.1.cmp_canonical(&b.1));
+                if lead.is_some_and(|(c, _)| c.is_negative()) {
+                    let n = integer_exponent.unwrap_or(1);
+                    let flipped = Expr::pow(base.negate(), exponent.clone());
+                    return if n % 2 == 0 {
+                        flipped
+                    } else {
+                        flipped.negate()
+                    };
+                }
+            }
             // (x^a)^n = x^(a*n) for integer n.
             Node::Pow(b, a) if exponent.as_number().and_then(Number::as_i64).is_some() => {
                 return Expr::pow(b.clone(), a.times(&exponent));
@@ -689,6 +724,15 @@ impl Expr {
                 .map(|x| x.eval_f64(lookup))
                 .product::<Option<f64>>()?,
             Node::Pow(b, e) => b.eval_f64(lookup)?.powf(e.eval_f64(lookup)?),
+            // dirac(n, x): zero away from x = 0.
+            Node::Call(Func::Dirac, a) if a.len() == 2 => {
+                let x = a[1].eval_f64(lookup)?;
+                if x == 0.0 {
+                    f64::NAN
+                } else {
+                    0.0
+                }
+            }
             Node::Call(f, a) => {
                 let x = a.first()?.eval_f64(lookup)?;
                 match f {
@@ -797,6 +841,15 @@ impl Expr {
         out.sort();
         out.dedup();
         out
+    }
+
+    /// Whether no symbol or unknown function occurs (a number, possibly
+    /// with surds, `pi`, `i` and functions of those).
+    pub fn is_constant(&self) -> bool {
+        match self.node() {
+            Node::Sym(_) | Node::Fun(..) => false,
+            _ => self.children().iter().all(Expr::is_constant),
+        }
     }
 
     /// The symbol's name, if this is one.

@@ -118,6 +118,15 @@ impl Number {
         }
     }
 
+    /// `|a|`.
+    pub fn abs(&self) -> Number {
+        if self.is_negative() {
+            self.neg()
+        } else {
+            self.clone()
+        }
+    }
+
     /// `-a`.
     pub fn neg(&self) -> Number {
         match self {

@@ -1,0 +1,63 @@
+//! Errors of the algebra kernel.
+//!
+//! Owns: `CasError`, one variant per way an algebraic operation can refuse
+//! its input, each documented with an input that triggers it. It must not
+//! know about spans or the terminal: the interpreter attaches the span of
+//! the expression being evaluated as the error passes through.
+
+use super::expr::Expr;
+use super::print::to_matlab;
+
+/// Why an algebraic operation refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CasError {
+    /// `1/sym(0)`, `subs(1/x, x, 0)`.
+    #[error("division by zero in {}", to_matlab(.expr))]
+    DivisionByZero {
+        /// The expression that divides by zero.
+        expr: Expr,
+    },
+    /// `sym(2)^(10^10)`.
+    #[error("exponent too large for exact arithmetic: {}", to_matlab(.expr))]
+    ExponentTooLarge {
+        /// The power that was refused.
+        expr: Expr,
+    },
+    /// `expand((x + y + z)^200)`.
+    #[error("{what} would have more than {limit} terms")]
+    TooLarge {
+        /// The operation.
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+    },
+    /// `coeffs(sin(x), x)`, `solve(x^2 + y == 0, [x y])` when not linear.
+    #[error("{} is not {what} in {var}", to_matlab(.expr))]
+    NotPolynomial {
+        /// The expression.
+        expr: Expr,
+        /// "a polynomial", "linear".
+        what: &'static str,
+        /// The variable.
+        var: String,
+    },
+    /// `diff(x, 2.5)`, `taylor(f, x, 'Order', -1)`.
+    #[error("{0}")]
+    BadArgument(String),
+    /// A linear system with no solution or infinitely many.
+    #[error("the linear system is {0}")]
+    Singular(&'static str),
+    /// `limit(sin(1/x), x, 0)`: no rule decides it.
+    #[error("cannot find the limit of {} as {var} -> {}", to_matlab(.expr), to_matlab(.point))]
+    LimitUnknown {
+        /// The expression.
+        expr: Expr,
+        /// The variable.
+        var: String,
+        /// The point.
+        point: Expr,
+    },
+}
+
+/// Results of the algebra kernel.
+pub type CasResult<T> = Result<T, CasError>;

@@ -1,0 +1,116 @@
+//! Expansion: products of sums multiplied out, positive integer powers of
+//! sums expanded (multinomially, by repeated multiplication), the same in
+//! denominators, `exp(a + b)` → `exp(a)*exp(b)`, and `sin`/`cos` of sums by
+//! the addition formulas — what MATLAB's `expand` does.
+//!
+//! Owns: `expand` and the term budget that keeps `(x + y + z)^200` from
+//! exhausting memory. It must not factor or cancel.
+
+use super::error::{CasError, CasResult};
+use super::expr::{Expr, Func, Node};
+
+/// Most terms an expansion may produce.
+pub const MAX_TERMS: usize = 20_000;
+
+/// `e` multiplied out.
+pub fn expand(e: &Expr) -> CasResult<Expr> {
+    let children = e
+        .children()
+        .iter()
+        .map(expand)
+        .collect::<CasResult<Vec<_>>>()?;
+    let e = if children.is_empty() {
+        e.clone()
+    } else {
+        e.with_children(children)
+    };
+    match e.node() {
+        Node::Mul(factors) => multiply_out(factors),
+        Node::Pow(b, p) => {
+            let Some(n) = p.as_number().and_then(|n| n.as_i64()) else {
+                return Ok(e.clone());
+            };
+            if !matches!(b.node(), Node::Add(_)) {
+                return Ok(e.clone());
+            }
+            let power = power_of_sum(b, n.unsigned_abs())?;
+            Ok(if n < 0 {
+                Expr::pow(power, Expr::int(-1))
+            } else {
+                power
+            })
+        }
+        Node::Call(Func::Exp, args) => match args.first().map(Expr::node) {
+            Some(Node::Add(terms)) => Ok(Expr::mul(
+                terms
+                    .iter()
+                    .map(|t| Expr::call(Func::Exp, vec![t.clone()]))
+                    .collect(),
+            )),
+            _ => Ok(e.clone()),
+        },
+        Node::Call(f @ (Func::Sin | Func::Cos), args) => match args.first().map(Expr::node) {
+            Some(Node::Add(terms)) => {
+                let (first, rest) = (&terms[0], Expr::add(terms[1..].to_vec()));
+                let (s, c) = (Func::Sin, Func::Cos);
+                let call = |g: Func, u: &Expr| Expr::call(g, vec![u.clone()]);
+                let (sa, ca) = (call(s, first), call(c, first));
+                let (sb, cb) = (expand(&call(s, &rest))?, expand(&call(c, &rest))?);
+                let out = if *f == Func::Sin {
+                    sa.times(&cb).plus(&ca.times(&sb))
+                } else {
+                    ca.times(&cb).minus(&sa.times(&sb))
+                };
+                expand(&out)
+            }
+            _ => Ok(e.clone()),
+        },
+        _ => Ok(e),
+    }
+}
+
+fn terms_of(e: &Expr) -> Vec<Expr> {
+    match e.node() {
+        Node::Add(t) => t.clone(),
+        _ => vec![e.clone()],
+    }
+}
+
+/// The product of already-expanded factors, multiplied out.
+fn multiply_out(factors: &[Expr]) -> CasResult<Expr> {
+    let mut acc = vec![Expr::int(1)];
+    for f in factors {
+        let terms = terms_of(f);
+        if acc.len().saturating_mul(terms.len()) > MAX_TERMS {
+            return Err(CasError::TooLarge {
+                what: "the expansion",
+                limit: MAX_TERMS,
+            });
+        }
+        acc = acc
+            .iter()
+            .flat_map(|a| terms.iter().map(move |t| a.times(t)))
+            .collect();
+        // Collect like terms as we go, so the work stays proportional to
+        // the size of the answer.
+        acc = terms_of(&Expr::add(acc));
+    }
+    Ok(Expr::add(acc))
+}
+
+/// `(sum)^n`, expanded, by squaring.
+fn power_of_sum(b: &Expr, n: u64) -> CasResult<Expr> {
+    let mut result = Expr::int(1);
+    let mut base = b.clone();
+    let mut k = n;
+    while k > 0 {
+        if k & 1 == 1 {
+            result = multiply_out(&[result, base.clone()])?;
+        }
+        k >>= 1;
+        if k > 0 {
+            base = multiply_out(&[base.clone(), base])?;
+        }
+    }
+    Ok(result)
+}

@@ -1,0 +1,118 @@
+//! Rational functions: an expression as one fraction `N/D` (`together`),
+//! and common polynomial factors of `N` and `D` cancelled (`cancel`:
+//! `(x^2 - 1)/(x - 1)` → `x + 1`).
+//!
+//! Owns: numerator/denominator splitting and cancellation by polynomial
+//! gcd in each symbol in turn (over the rationals). It must not expand
+//! functions' arguments or apply identities.
+
+use super::expand::expand;
+use super::expr::{Expr, Node};
+use super::number::Number;
+use super::poly::{coefficients, RatPoly};
+
+/// `(N, D)` with `e = N/D` and `D` free of negative powers.
+pub fn numer_denom(e: &Expr) -> (Expr, Expr) {
+    match e.node() {
+        Node::Num(n) => match n.as_rational() {
+            Some(r) => (
+                Expr::num(Number::Rational(r.numer().clone().into())),
+                Expr::num(Number::Rational(r.denom().clone().into())),
+            ),
+            None => (e.clone(), Expr::int(1)),
+        },
+        Node::Pow(b, p) => match p.as_number() {
+            Some(n) if n.is_negative() => (Expr::int(1), Expr::pow(b.clone(), Expr::num(n.neg()))),
+            _ => (e.clone(), Expr::int(1)),
+        },
+        Node::Mul(factors) => {
+            let (mut n, mut d) = (Vec::new(), Vec::new());
+            for f in factors {
+                let (a, b) = numer_denom(f);
+                n.push(a);
+                d.push(b);
+            }
+            (Expr::mul(n), Expr::mul(d))
+        }
+        Node::Add(terms) => {
+            let parts: Vec<(Expr, Expr)> = terms.iter().map(numer_denom).collect();
+            if parts.iter().all(|(_, d)| d.is_int(1)) {
+                return (e.clone(), Expr::int(1));
+            }
+            let denom = common_multiple(parts.iter().map(|(_, d)| d));
+            let numer = Expr::add(
+                parts
+                    .iter()
+                    .map(|(n, d)| n.times(&denom.divide(d)))
+                    .collect(),
+            );
+            (numer, denom)
+        }
+        _ => (e.clone(), Expr::int(1)),
+    }
+}
+
+/// A common multiple of denominators: each base with its largest
+/// exponent, the least common multiple of the numbers.
+fn common_multiple<'a>(ds: impl Iterator<Item = &'a Expr>) -> Expr {
+    let mut bases: Vec<(Expr, Expr)> = Vec::new();
+    let mut number = num_bigint::BigInt::from(1);
+    for d in ds {
+        let factors = match d.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![d.clone()],
+        };
+        for f in factors {
+            if let Some(r) = f.as_number().and_then(Number::as_rational) {
+                number = num_integer::Integer::lcm(&number, r.numer());
+                continue;
+            }
+            let (b, p) = f.split_power();
+            match bases.iter_mut().find(|(x, _)| *x == b) {
+                Some(slot) => {
+                    let bigger = match (slot.1.as_number(), p.as_number()) {
+                        (Some(a), Some(c)) => c.to_f64() > a.to_f64(),
+                        _ => false,
+                    };
+                    if bigger {
+                        slot.1 = p;
+                    }
+                }
+                None => bases.push((b, p)),
+            }
+        }
+    }
+    let mut out: Vec<Expr> = bases.into_iter().map(|(b, p)| Expr::pow(b, p)).collect();
+    out.push(Expr::num(Number::Rational(number.into())));
+    Expr::mul(out)
+}
+
+/// `e` as one fraction with common polynomial factors cancelled; `None`
+/// when `e` has no denominator or an expansion is too large.
+pub fn cancel(e: &Expr) -> Option<Expr> {
+    let (n, d) = numer_denom(e);
+    if d.is_int(1) {
+        return None;
+    }
+    let mut n = expand(&n).ok()?;
+    let mut d = expand(&d).ok()?;
+    for s in n.symbols().into_iter().chain(d.symbols()) {
+        let (Ok(cn), Ok(cd)) = (coefficients(&n, &s), coefficients(&d, &s)) else {
+            continue;
+        };
+        let (Some(pn), Some(pd)) = (RatPoly::from_exprs(&cn), RatPoly::from_exprs(&cd)) else {
+            continue;
+        };
+        let g = pn.gcd(&pd);
+        if g.degree().unwrap_or(0) == 0 {
+            continue;
+        }
+        let (Some((qn, _)), Some((qd, _))) = (pn.div_rem(&g), pd.div_rem(&g)) else {
+            continue;
+        };
+        let x = Expr::sym(&s);
+        n = qn.to_expr(&x);
+        d = qd.to_expr(&x);
+    }
+    Some(n.divide(&d))
+}

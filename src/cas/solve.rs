@@ -1,0 +1,351 @@
+//! Solving: the roots of one polynomial equation, and linear systems over
+//! exact numbers.
+//!
+//! Owns: `solve_polynomial` — exact roots to degree 2 whatever the
+//! coefficients (the quadratic formula, with `i` when the discriminant is
+//! negative), rational roots at any degree (from `poly`), quadratics in
+//! `x^2` (the frequency equations of two-mass systems), and numeric roots
+//! otherwise, each marked inexact; and `solve_linear` — Gaussian
+//! elimination with exact pivots (a pivot is non-zero when its expanded,
+//! denominator-rationalised form is not zero), which the ODE solver uses
+//! for the constants of an initial-value problem. It must not guess: a
+//! system it cannot decide is an error.
+//!
+//! The numeric fallback is the Aberth–Ehrlich iteration (O. Aberth, "Iteration
+//! methods for finding all zeros of a polynomial simultaneously", Math.
+//! Comp. 27, 1973) started on a circle of the Cauchy bound.
+
+use num_complex::Complex64;
+use num_rational::BigRational;
+
+use super::error::{CasError, CasResult};
+use super::expand::expand;
+use super::expr::{Constant, Expr, Node};
+use super::number::Number;
+use super::poly::{coefficients, RatPoly};
+use super::simplify::normal;
+
+/// A root of a polynomial.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Root {
+    /// The value (with `i` for complex roots).
+    pub value: Expr,
+    /// How many times it repeats.
+    pub multiplicity: u32,
+    /// Whether exact (numeric roots are floats).
+    pub exact: bool,
+}
+
+/// The roots of the polynomial `e` in `x`, with multiplicities (ordered by
+/// real part, then imaginary part).
+pub fn solve_polynomial(e: &Expr, x: &str) -> CasResult<Vec<Root>> {
+    let c = coefficients(e, x)?;
+    let mut roots = if let Some(p) = RatPoly::from_exprs(&c) {
+        rational_poly_roots(&p)
+    } else {
+        expr_poly_roots(&c, e, x)?
+    };
+    roots.sort_by(|a, b| {
+        let (ra, ia) = numeric_value(&a.value);
+        let (rb, ib) = numeric_value(&b.value);
+        ra.total_cmp(&rb).then(ia.total_cmp(&ib))
+    });
+    Ok(roots)
+}
+
+fn numeric_value(e: &Expr) -> (f64, f64) {
+    let (re, im) = re_im(e);
+    (
+        re.eval_f64(&|_| None).unwrap_or(0.0),
+        im.eval_f64(&|_| None).unwrap_or(0.0),
+    )
+}
+
+/// The real and imaginary parts of an expression whose symbols are real:
+/// the terms with a factor `i`, and the rest.
+pub fn re_im(e: &Expr) -> (Expr, Expr) {
+    let e = expand(e).unwrap_or_else(|_| e.clone());
+    let terms = match e.node() {
+        Node::Add(t) => t.clone(),
+        _ => vec![e.clone()],
+    };
+    let i = Expr::constant(Constant::I);
+    let (mut re, mut im) = (Vec::new(), Vec::new());
+    for t in terms {
+        let without = t.divide(&i);
+        if without.free_of_i() {
+            im.push(without);
+        } else {
+            re.push(t);
+        }
+    }
+    (Expr::add(re), Expr::add(im))
+}
+
+impl Expr {
+    /// Whether the imaginary unit does not occur.
+    pub fn free_of_i(&self) -> bool {
+        match self.node() {
+            Node::Const(Constant::I) => false,
+            _ => self.children().iter().all(Expr::free_of_i),
+        }
+    }
+}
+
+fn rat(r: &BigRational) -> Expr {
+    Expr::num(Number::Rational(r.clone()))
+}
+
+fn rational_poly_roots(p: &RatPoly) -> Vec<Root> {
+    let mut out = Vec::new();
+    for (factor, m) in p.square_free() {
+        let mut rest = factor;
+        for r in rest.rational_roots() {
+            out.push(Root {
+                value: rat(&r),
+                multiplicity: m,
+                exact: true,
+            });
+            let linear = RatPoly::new(vec![-r.clone(), num_traits::One::one()]);
+            if let Some((q, _)) = rest.div_rem(&linear) {
+                rest = q;
+            }
+        }
+        let c: Vec<Expr> = rest.coeffs().iter().map(rat).collect();
+        for v in exact_or_numeric(&c) {
+            out.push(Root {
+                exact: v.is_exact_tree(),
+                value: v,
+                multiplicity: m,
+            });
+        }
+    }
+    out
+}
+
+impl Expr {
+    /// Whether no inexact number occurs.
+    pub fn is_exact_tree(&self) -> bool {
+        match self.node() {
+            Node::Num(n) => n.is_exact(),
+            _ => self.children().iter().all(Expr::is_exact_tree),
+        }
+    }
+}
+
+/// Roots of a square-free polynomial (lowest coefficient first) with no
+/// rational roots: exact for degree ≤ 2 and for quadratics in x², numeric
+/// otherwise.
+fn exact_or_numeric(c: &[Expr]) -> Vec<Expr> {
+    match c.len() {
+        0 | 1 => Vec::new(),
+        2 => vec![c[0].negate().divide(&c[1])],
+        3 => quadratic(&c[2], &c[1], &c[0]).into_iter().collect(),
+        5 if c[1].is_zero() && c[3].is_zero() => {
+            let mut out = Vec::new();
+            for y in quadratic(&c[4], &c[2], &c[0]) {
+                let r = sqrt_signed(&y);
+                out.push(r.negate());
+                out.push(r);
+            }
+            out
+        }
+        _ => numeric_roots(c),
+    }
+}
+
+/// `sqrt(y)` for a constant `y`, as `i*sqrt(-y)` when `y` is negative.
+pub fn sqrt_signed(y: &Expr) -> Expr {
+    let y = normal(y);
+    let half = Expr::frac(1, 2);
+    match y.eval_f64(&|_| None) {
+        Some(v) if v < 0.0 => {
+            Expr::constant(Constant::I).times(&Expr::pow(normal(&y.negate()), half))
+        }
+        _ => Expr::pow(y, half),
+    }
+}
+
+/// The two roots of `a x^2 + b x + c` (distinct: the caller has removed
+/// repeated roots, or the discriminant is tested here).
+fn quadratic(a: &Expr, b: &Expr, c: &Expr) -> Vec<Expr> {
+    let disc = normal(&b.times(b).minus(&Expr::int(4).times(a).times(c)));
+    let two_a = Expr::int(2).times(a);
+    let minus_b = b.negate();
+    if disc.is_zero() {
+        return vec![normal(&minus_b.divide(&two_a)); 2];
+    }
+    let root = sqrt_signed(&disc);
+    vec![
+        normal(&minus_b.minus(&root).divide(&two_a)),
+        normal(&minus_b.plus(&root).divide(&two_a)),
+    ]
+}
+
+/// Roots of a polynomial whose coefficients are not all rational.
+fn expr_poly_roots(c: &[Expr], e: &Expr, x: &str) -> CasResult<Vec<Root>> {
+    let exact = |v: Expr, m| Root {
+        value: v,
+        multiplicity: m,
+        exact: true,
+    };
+    Ok(match c.len() {
+        0 | 1 => Vec::new(),
+        2 => vec![exact(normal(&c[0].negate().divide(&c[1])), 1)],
+        3 => {
+            let r = quadratic(&c[2], &c[1], &c[0]);
+            if r[0] == r[1] {
+                vec![exact(r[0].clone(), 2)]
+            } else {
+                r.into_iter().map(|v| exact(v, 1)).collect()
+            }
+        }
+        _ => {
+            if c.iter().any(|k| k.eval_f64(&|_| None).is_none()) {
+                return Err(CasError::NotPolynomial {
+                    expr: e.clone(),
+                    what: "a polynomial with numeric coefficients (degree 3 or more)",
+                    var: x.to_string(),
+                });
+            }
+            numeric_roots(c)
+                .into_iter()
+                .map(|v| Root {
+                    value: v,
+                    multiplicity: 1,
+                    exact: false,
+                })
+                .collect()
+        }
+    })
+}
+
+/// Numeric roots as float expressions (`re + im*i`), by Aberth–Ehrlich.
+fn numeric_roots(c: &[Expr]) -> Vec<Expr> {
+    let coeffs: Option<Vec<f64>> = c.iter().map(|k| k.eval_f64(&|_| None)).collect();
+    let Some(coeffs) = coeffs else {
+        return Vec::new();
+    };
+    aberth(&coeffs)
+        .into_iter()
+        .map(|z| {
+            let re = Expr::num(Number::float(z.re));
+            if z.im.abs() <= 1e-12 * z.norm().max(1.0) {
+                re
+            } else {
+                re.plus(&Expr::num(Number::float(z.im)).times(&Expr::constant(Constant::I)))
+            }
+        })
+        .collect()
+}
+
+/// All complex roots of `c[0] + c[1] x + ... + c[n] x^n`.
+pub fn aberth(c: &[f64]) -> Vec<Complex64> {
+    let mut c = c.to_vec();
+    while c.last().is_some_and(|v| *v == 0.0) {
+        c.pop();
+    }
+    let n = c.len().saturating_sub(1);
+    if n == 0 {
+        return Vec::new();
+    }
+    let lead = c[n];
+    let bound = 1.0 + c[..n].iter().map(|v| (v / lead).abs()).fold(0.0, f64::max);
+    let mut z: Vec<Complex64> = (0..n)
+        .map(|k| Complex64::from_polar(bound, 0.4 + std::f64::consts::TAU * k as f64 / n as f64))
+        .collect();
+    let eval = |x: Complex64| -> (Complex64, Complex64) {
+        let mut p = Complex64::new(0.0, 0.0);
+        let mut dp = Complex64::new(0.0, 0.0);
+        for &a in c.iter().rev() {
+            dp = dp * x + p;
+            p = p * x + a;
+        }
+        (p, dp)
+    };
+    for _ in 0..500 {
+        let mut moved = 0.0f64;
+        for k in 0..n {
+            let (p, dp) = eval(z[k]);
+            if p.norm() == 0.0 {
+                continue;
+            }
+            let ratio = p / dp;
+            let repulsion: Complex64 = (0..n)
+                .filter(|&j| j != k)
+                .map(|j| Complex64::new(1.0, 0.0) / (z[k] - z[j]))
+                .sum();
+            let w = ratio / (Complex64::new(1.0, 0.0) - ratio * repulsion);
+            if w.is_finite() {
+                z[k] -= w;
+                moved = moved.max(w.norm() / z[k].norm().max(1e-300));
+            }
+        }
+        if moved < 1e-15 {
+            break;
+        }
+    }
+    z
+}
+
+/// The solution of the linear equations `eqs[k] = 0` in `unknowns`.
+pub fn solve_linear(eqs: &[Expr], unknowns: &[&str]) -> CasResult<Vec<Expr>> {
+    let n = unknowns.len();
+    let zeros: Vec<(&str, Expr)> = unknowns.iter().map(|u| (*u, Expr::int(0))).collect();
+    let mut rows: Vec<Vec<Expr>> = Vec::with_capacity(eqs.len());
+    for eq in eqs {
+        let eq = expand(eq)?;
+        let mut row = Vec::with_capacity(n + 1);
+        for u in unknowns {
+            let a = normal(&super::diff::differentiate(&eq, u));
+            if unknowns.iter().any(|v| !a.free_of(v)) {
+                return Err(CasError::NotPolynomial {
+                    expr: eq.clone(),
+                    what: "linear",
+                    var: unknowns.join(", "),
+                });
+            }
+            row.push(a);
+        }
+        row.push(normal(&super::subs::substitute(&eq, &zeros).negate()));
+        rows.push(row);
+    }
+    // Forward elimination with the simplest non-zero pivot.
+    let mut pivot_cols = Vec::new();
+    let mut r = 0;
+    for col in 0..n {
+        let Some(p) = (r..rows.len())
+            .filter(|&k| !rows[k][col].is_zero())
+            .min_by_key(|&k| rows[k][col].size())
+        else {
+            continue;
+        };
+        rows.swap(r, p);
+        let pivot = rows[r][col].clone();
+        let inv = normal(&Expr::pow(pivot, Expr::int(-1)));
+        for v in rows[r].iter_mut() {
+            *v = normal(&v.times(&inv));
+        }
+        for k in 0..rows.len() {
+            if k == r || rows[k][col].is_zero() {
+                continue;
+            }
+            let factor = rows[k][col].clone();
+            let pivot_row = rows[r].clone();
+            for (v, p) in rows[k].iter_mut().zip(&pivot_row) {
+                *v = normal(&v.minus(&factor.times(p)));
+            }
+        }
+        pivot_cols.push(col);
+        r += 1;
+    }
+    if rows[r..].iter().any(|row| !row[n].is_zero()) {
+        return Err(CasError::Singular("inconsistent (no solution)"));
+    }
+    if pivot_cols.len() < n {
+        return Err(CasError::Singular(
+            "underdetermined (infinitely many solutions)",
+        ));
+    }
+    Ok((0..n).map(|k| rows[k][n].clone()).collect())
+}
