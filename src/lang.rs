@@ -23,6 +23,7 @@ pub mod printf;
 pub mod range;
 pub mod scalar;
 pub mod scope;
+pub mod symbolic;
 pub mod value;
 
 pub use error::{ErrorKind, EvalError};

@@ -28,6 +28,7 @@ mod search;
 mod stats;
 mod strconv;
 mod strings;
+mod symbolic;
 mod types;
 
 /// What a call returns.
@@ -136,6 +137,8 @@ pub const fn higher(
 struct Table {
     entries: Vec<Builtin>,
     by_name: HashMap<&'static str, usize>,
+    /// Symbolic meanings of numeric builtins, by builtin index.
+    overloads: HashMap<usize, PureFn>,
 }
 
 fn table() -> &'static Table {
@@ -157,16 +160,31 @@ fn table() -> &'static Table {
             operators::BUILTINS,
             functional::BUILTINS,
             graphics::BUILTINS,
+            symbolic::BUILTINS,
         ] {
             entries.extend_from_slice(family);
         }
-        let by_name = entries
+        let by_name: HashMap<&'static str, usize> = entries
             .iter()
             .enumerate()
             .map(|(k, b)| (b.name, k))
             .collect();
-        Table { entries, by_name }
+        let overloads = symbolic::OVERLOADS
+            .iter()
+            .filter_map(|(name, f)| by_name.get(name).map(|k: &usize| (*k, *f)))
+            .collect();
+        Table {
+            entries,
+            by_name,
+            overloads,
+        }
     })
+}
+
+/// The symbolic meaning of builtin `id`, when it has one (`diff`,
+/// `double`, ...), for calls with a symbolic argument.
+pub fn symbolic_overload(id: usize) -> Option<PureFn> {
+    table().overloads.get(&id).copied()
 }
 
 /// The index of a builtin.

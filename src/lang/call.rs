@@ -32,7 +32,14 @@ impl Interp {
                     return Err(ErrorKind::TooManyInputs.into());
                 }
                 match b.imp {
-                    Imp::Pure(f) => f(&mut self.ctx, &args, nargout),
+                    Imp::Pure(f) => {
+                        let f = if args.iter().any(|a| matches!(a, Value::Sym(_))) {
+                            builtins::symbolic_overload(*id).unwrap_or(f)
+                        } else {
+                            f
+                        };
+                        f(&mut self.ctx, &args, nargout)
+                    }
                     Imp::Interp(f) => f(self, args, nargout),
                 }
             }

@@ -234,6 +234,34 @@ impl<'a> Compiler<'a> {
                 .collect();
             return Ok(Op::Clear { slots: Some(slots) });
         }
+        if name.node == "syms" && !words.is_empty() {
+            // `syms x y(t) positive` assigns each name in this workspace.
+            let texts: Vec<String> = words.iter().map(|w| w.node.clone()).collect();
+            let decl = super::symbolic::parse_syms(&texts).map_err(|m| misplaced(&m, span))?;
+            let targets = decl
+                .names
+                .iter()
+                .map(|(n, _)| {
+                    Some(self.simple_target(&Spanned {
+                        node: n.clone(),
+                        span,
+                    }))
+                })
+                .collect();
+            return Ok(Op::MultiAssign {
+                targets,
+                value: Node::Call {
+                    callee: (self.resolve)("syms"),
+                    args: words
+                        .iter()
+                        .map(|w| Node::Const(Value::str(&w.node)))
+                        .collect(),
+                    span,
+                },
+                print: false,
+                span,
+            });
+        }
         Ok(Op::Command {
             callee: (self.resolve)(&name.node),
             words: words.iter().map(|w| Value::str(&w.node)).collect(),

@@ -36,6 +36,9 @@ pub fn concat(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
             return Ok(single.clone());
         }
     }
+    if rows.iter().flatten().any(|v| matches!(v, Value::Sym(_))) {
+        return super::symbolic::concat(rows);
+    }
     let mut stacked = Vec::with_capacity(rows.len());
     for row in rows {
         let mut arrays = Vec::with_capacity(row.len());

@@ -318,6 +318,10 @@ pub fn disp(v: &Value, fmt: Format) -> String {
         Value::Cell(c) => cell_body(c, fmt, 0),
         Value::Struct(s) => struct_body(s, fmt, 4),
         Value::Func(f) => format!("{}\n", f.text()),
+        Value::Sym(s) if s.size() == (1, 1) => {
+            format!("{}\n", super::symbolic::element_text(s, 0))
+        }
+        Value::Sym(s) => format!("{}\n", super::symbolic::matrix_text(s)),
     }
 }
 
@@ -361,6 +365,7 @@ pub fn display(name: &str, v: &Value, fmt: Format) -> String {
             super::function::FuncValue::Named { .. } => format!("{name} = {}\n", f.text()),
             super::function::FuncValue::Anon { .. } => format!("{name} =\n\n{}\n\n", f.text()),
         },
+        Value::Sym(s) => super::symbolic::display(name, s),
     }
 }
 

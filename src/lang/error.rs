@@ -112,6 +112,9 @@ pub enum ErrorKind {
     /// Ctrl-C.
     #[error("Interrupted.")]
     Interrupted,
+    /// The algebra refused, e.g. `sym(2)^(10^10)` or `1/sym(0)`.
+    #[error("{0}")]
+    Cas(crate::cas::CasError),
     /// `end` outside an index, `break` outside a loop and the like.
     #[error("{message}")]
     Misplaced {
@@ -144,6 +147,12 @@ impl From<ErrorKind> for EvalError {
             kind: Box::new(kind),
             span: None,
         }
+    }
+}
+
+impl From<crate::cas::CasError> for EvalError {
+    fn from(e: crate::cas::CasError) -> Self {
+        ErrorKind::Cas(e).into()
     }
 }
 

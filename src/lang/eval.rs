@@ -205,6 +205,9 @@ impl Interp {
                 .first()
                 .ok_or_else(|| EvalError::from(ErrorKind::NoValue { name: f.text() }).at(span));
         }
+        if let Value::Sym(s) = &base {
+            return super::symbolic::index(s, &args).map_err(|e| e.at(span));
+        }
         let subs = index::to_subs(&args, span)?;
         index::index(&base, &subs).map_err(|e| e.at(span))
     }

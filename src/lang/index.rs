@@ -245,6 +245,7 @@ pub fn index(v: &Value, subs: &[Sub]) -> EvalResult<Value> {
                 data: at.iter().map(|&k| cell.data[k].clone()).collect(),
             })))
         }
+        Value::Sym(_) => Err(type_error("Index a symbolic value with plain subscripts.")),
         Value::Struct(_) | Value::Func(_) => {
             let (_, _, at) = select((1, 1), subs)?;
             if at.len() == 1 {

@@ -58,6 +58,8 @@ pub struct Ctx {
     pub tic: Option<std::time::Instant>,
     /// Warnings turned off by `warning off`.
     pub warnings_off: bool,
+    /// What is assumed of symbols (`syms m positive`, `assume(c >= 0)`).
+    pub assumptions: crate::cas::Assumptions,
 }
 
 impl Ctx {
@@ -126,6 +128,7 @@ impl Interp {
                 rng_state: 0x853c_49e6_748f_ea9b,
                 tic: None,
                 warnings_off: false,
+                assumptions: crate::cas::Assumptions::new(),
             },
             scope: Scope::default(),
             workspace: Vec::new(),
@@ -228,6 +231,31 @@ impl Interp {
             Ok(_) => Ok(()),
             Err(e) => Err(e),
         }
+    }
+
+    /// The anonymous function `@(vars) body` compiled from MATLAB text,
+    /// with matrix operators made element-wise when asked
+    /// (`matlabFunction`).
+    pub fn compile_anonymous(
+        &mut self,
+        vars: &[String],
+        body: &str,
+        elementwise: bool,
+    ) -> EvalResult<Value> {
+        let text = format!("@({}) {body}", vars.join(", "));
+        let mut ast = crate::syntax::parse_expression_at(&text, 0).map_err(|e| {
+            super::error::invalid(format!("cannot compile '{text}': {}", e.message))
+        })?;
+        if elementwise {
+            super::symbolic::make_elementwise(&mut ast);
+        }
+        let node = {
+            let resolve = self.resolver();
+            let mut scope = Scope::default();
+            Compiler::new(&mut scope, &resolve).root(&ast)?
+        };
+        let mut frame: Frame = Vec::new();
+        self.eval(&mut frame, &node)
     }
 
     fn compile_function(&self, f: &ast::Function) -> EvalResult<UserFunction> {

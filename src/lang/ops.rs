@@ -18,6 +18,7 @@ use super::value::Value;
 /// Apply a prefix operator.
 pub fn unary(op: UnOp, v: &Value) -> EvalResult<Value> {
     match (op, v) {
+        (_, Value::Sym(s)) => super::symbolic::unary(op, s),
         (UnOp::Neg, Value::Num(x)) => Ok(Value::Num(-x)),
         (UnOp::Neg, Value::Bool(b)) => Ok(Value::Num(-f64::from(u8::from(*b)))),
         (UnOp::Neg, Value::Complex(c)) => Ok(Value::Complex(-c)),
@@ -65,6 +66,9 @@ pub fn binary(op: BinOp, a: &Value, b: &Value) -> EvalResult<Value> {
         if let Some(v) = scalar_fast(op, *x, *y) {
             return Ok(v);
         }
+    }
+    if matches!(a, Value::Sym(_)) || matches!(b, Value::Sym(_)) {
+        return super::symbolic::binary(op, a, b);
     }
     match op {
         BinOp::MatMul => return matmul(a, b),
@@ -327,6 +331,7 @@ pub fn transpose(v: &Value, conjugate: bool) -> EvalResult<Value> {
                 data,
             })))
         }
+        Value::Sym(s) => Ok(s.transpose().into_value()),
         other => Err(operand_error("'", other)),
     }
 }

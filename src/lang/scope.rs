@@ -171,20 +171,9 @@ pub(super) fn collect_assigned(body: &[SStmt], names: &mut Vec<String>, globals:
             }
             Stmt::Expr { .. } => names.push("ans".into()),
             Stmt::Command { name, words, .. } if name.node == "syms" => {
-                for w in words {
-                    let n: String = w
-                        .node
-                        .chars()
-                        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                        .collect();
-                    if !n.is_empty()
-                        && !matches!(
-                            n.as_str(),
-                            "real" | "positive" | "integer" | "rational" | "clear" | "nonnegative"
-                        )
-                    {
-                        names.push(n);
-                    }
+                let texts: Vec<String> = words.iter().map(|w| w.node.clone()).collect();
+                if let Ok(decl) = super::symbolic::parse_syms(&texts) {
+                    names.extend(decl.names.into_iter().map(|(n, _)| n));
                 }
             }
             _ => {}

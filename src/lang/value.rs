@@ -31,6 +31,8 @@ pub enum Value {
     Struct(Rc<Struct>),
     /// A function handle.
     Func(Rc<FuncValue>),
+    /// A symbolic expression, matrix, equation or function.
+    Sym(Rc<super::symbolic::SymValue>),
 }
 
 /// A rows × cols array of values, column-major.
@@ -167,6 +169,7 @@ impl Value {
             Value::Cell(_) => "cell",
             Value::Struct(_) => "struct",
             Value::Func(_) => "function_handle",
+            Value::Sym(_) => "sym",
         }
     }
 
@@ -177,6 +180,7 @@ impl Value {
             Value::Array(a) => (a.rows(), a.cols()),
             Value::Cell(c) => (c.rows, c.cols),
             Value::Struct(_) | Value::Func(_) => (1, 1),
+            Value::Sym(s) => s.size(),
         }
     }
 
@@ -223,6 +227,11 @@ impl Value {
             Value::Bool(b) => Ok(f64::from(u8::from(*b))),
             Value::Array(a) if a.is_scalar() && !a.is_complex() => Ok(a.re()[0]),
             Value::Complex(_) => Err(type_error(format!("{what} must be real"))),
+            // A symbolic number (`sym(2)`) where a count is expected.
+            Value::Sym(s) => s
+                .as_scalar()
+                .and_then(|e| e.eval_f64(&|_| None))
+                .ok_or_else(|| type_error(format!("{what} must be a real scalar"))),
             _ => Err(type_error(format!("{what} must be a real scalar"))),
         }
     }
