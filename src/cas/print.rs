@@ -5,9 +5,17 @@
 //! `exp(-t)*cos(2*t)`, `sqrt(3)`: a coefficient first (as `p/q*`),
 //! negative powers as division, exponent 1/2 as `sqrt`, and `-` for
 //! negative terms. Terms print in canonical order with the constant last.
-//! It must not change the expression.
+//!
+//! It also owns the layout decisions the LaTeX (`latex.rs`) and 2-D
+//! (`pretty.rs`) printers share with it, so that the three agree: the
+//! textbook order of terms and the sign of each, a term split into
+//! coefficient, numerator and denominator, which factors and bases need
+//! brackets, and how a symbol name splits into a letter and its
+//! subscripts. It must not change the expression.
 
-use super::expr::{Constant, Expr, Node};
+use num_traits::{One, ToPrimitive};
+
+use super::expr::{Constant, Expr, Func, Node};
 use super::number::Number;
 
 /// MATLAB text of an expression.
@@ -21,15 +29,16 @@ fn write_number(out: &mut String, n: &Number) {
     match n.as_rational() {
         Some(r) if r.is_integer() => out.push_str(&r.numer().to_string()),
         Some(r) => out.push_str(&format!("{}/{}", r.numer(), r.denom())),
-        None => {
-            let v = n.to_f64();
-            if v.fract() == 0.0 && v.abs() < 1e15 {
-                // Keep floats visibly inexact.
-                out.push_str(&format!("{v:.1}"));
-            } else {
-                out.push_str(&format!("{v}"));
-            }
-        }
+        None => out.push_str(&float_text(n.to_f64())),
+    }
+}
+
+/// An inexact number's text, visibly inexact (`2.0`, never `2`).
+pub(crate) fn float_text(v: f64) -> String {
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        format!("{v:.1}")
+    } else {
+        format!("{v}")
     }
 }
 
@@ -52,6 +61,8 @@ const SUM: u8 = 1;
 const PRODUCT: u8 = 2;
 const POWER: u8 = 3;
 
+/// How tightly the printed form of `e` binds: a sum (or a negative
+/// number) loosest, an atom or a call tightest.
 fn level(e: &Expr) -> u8 {
     match e.node() {
         Node::Add(_) => SUM,
@@ -63,92 +74,255 @@ fn level(e: &Expr) -> u8 {
     }
 }
 
+/// One term of a sum laid out as a signed quotient: `-3*x/y^2` is
+/// negative, coefficient 3, numerator `[x]`, denominator `[y^2]`.
+pub(crate) struct Term {
+    /// Whether the term prints after a minus sign.
+    pub(crate) negative: bool,
+    /// The coefficient's magnitude (1 when there is none).
+    pub(crate) coefficient: Number,
+    /// The factors without a negative numeric exponent, in canonical order.
+    pub(crate) numer: Vec<Expr>,
+    /// The factors with a negative numeric exponent, that exponent negated.
+    pub(crate) denom: Vec<Expr>,
+}
+
+impl Term {
+    /// Whether the coefficient must be written: it is not an exact 1, or
+    /// nothing else stands in the numerator.
+    fn shows_coefficient(&self) -> bool {
+        !self.coefficient.is_one() || !self.coefficient.is_exact() || self.numer.is_empty()
+    }
+
+    /// The term as a stacked fraction: the row above the bar, and the
+    /// row below it when there is one. The coefficient's numerator (unless
+    /// it is a 1 other factors make unnecessary) joins the factors above,
+    /// its denominator (unless 1) the factors below; an inexact
+    /// coefficient goes whole above.
+    pub(crate) fn stacked(&self) -> (Row<'_>, Option<Row<'_>>) {
+        let (above, below) = match self.coefficient.as_rational() {
+            Some(r) => (
+                (!r.numer().is_one() || self.numer.is_empty()).then(|| r.numer().to_string()),
+                (!r.denom().is_one()).then(|| r.denom().to_string()),
+            ),
+            None => (Some(float_text(self.coefficient.to_f64())), None),
+        };
+        let bar = below.is_some() || !self.denom.is_empty();
+        let top = Row {
+            coefficient: above,
+            factors: &self.numer,
+        };
+        let bottom = bar.then_some(Row {
+            coefficient: below,
+            factors: &self.denom,
+        });
+        (top, bottom)
+    }
+
+    /// The sign written before this term when it is the `k`-th: nothing
+    /// or `-` before the first, ` + ` or ` - ` between terms (`+`, `-`
+    /// when not `spaced`, as LaTeX spaces them itself).
+    pub(crate) fn sign(&self, k: usize, spaced: bool) -> &'static str {
+        match (k, self.negative, spaced) {
+            (0, false, _) => "",
+            (0, true, _) | (_, true, false) => "-",
+            (_, false, false) => "+",
+            (_, true, true) => " - ",
+            (_, false, true) => " + ",
+        }
+    }
+}
+
+/// One side of a stacked fraction: a coefficient's text, then factors.
+pub(crate) struct Row<'a> {
+    /// The number written first, if any.
+    pub(crate) coefficient: Option<String>,
+    /// The factors after it.
+    pub(crate) factors: &'a [Expr],
+}
+
+impl Row<'_> {
+    /// Whether factor `f` of this row is bracketed: a sum among other
+    /// items is; a sum alone over or under a bar is not.
+    pub(crate) fn brackets(&self, f: &Expr) -> bool {
+        let items = self.factors.len() + usize::from(self.coefficient.is_some());
+        matches!(f.node(), Node::Add(_)) && items > 1
+    }
+}
+
+/// The terms of `e` (one term when it is not a sum) in textbook order —
+/// decreasing degree, the constant last — each split into sign and
+/// quotient.
+pub(crate) fn signed_terms(e: &Expr) -> Vec<Term> {
+    let mut ordered: Vec<&Expr> = match e.node() {
+        Node::Add(terms) => terms.iter().collect(),
+        _ => vec![e],
+    };
+    // A stable sort: terms of equal degree keep their canonical order.
+    ordered.sort_by_key(|t| std::cmp::Reverse(degree(t)));
+    ordered.into_iter().map(split_term).collect()
+}
+
+fn split_term(t: &Expr) -> Term {
+    let (c, _) = t.split_coefficient();
+    let factors: &[Expr] = match t.node() {
+        Node::Mul(f) => f,
+        _ => std::slice::from_ref(t),
+    };
+    let mut numer = Vec::new();
+    let mut denom = Vec::new();
+    for f in factors.iter().filter(|f| f.as_number().is_none()) {
+        let (b, x) = f.split_power();
+        match x.as_number() {
+            Some(n) if n.is_negative() => denom.push(Expr::pow(b, Expr::num(n.neg()))),
+            _ => numer.push(f.clone()),
+        }
+    }
+    Term {
+        negative: c.is_negative(),
+        coefficient: if c.is_negative() { c.neg() } else { c },
+        numer,
+        denom,
+    }
+}
+
+/// `n` when the exponent `x` is exactly `1/n` with `n >= 2`: a root.
+pub(crate) fn root_index(x: &Expr) -> Option<u32> {
+    let r = x.as_number()?.as_rational()?;
+    if !r.numer().is_one() {
+        return None;
+    }
+    r.denom().to_u32().filter(|n| *n >= 2)
+}
+
+/// Whether `b` needs parentheses as the base of a raised exponent in the
+/// two-dimensional printers: whatever `to_matlab` brackets, and also the
+/// forms that print there as a power or an operator (`exp`, a derivative).
+pub(crate) fn raised_base_needs_parens(b: &Expr) -> bool {
+    match b.node() {
+        Node::Call(Func::Exp, _) => true,
+        Node::Fun(_, order, arg) => *order > 0 && arg.as_symbol().is_some(),
+        _ => level(b) <= POWER,
+    }
+}
+
+/// A symbol name split for display into its letter part and subscripts,
+/// as MATLAB's `latex` reads names: `omega_n` → (`omega`, [`n`]),
+/// `x1` → (`x`, [`1`]), `x_1_2` → (`x`, [`1`, `2`]), `t` → (`t`, []).
+pub(crate) fn split_name(name: &str) -> (&str, Vec<&str>) {
+    let mut words = name.split('_').filter(|w| !w.is_empty());
+    let first = words.next().unwrap_or(name);
+    let mut subs: Vec<&str> = words.collect();
+    // Trailing digits of the letter part are a subscript too (`x1`).
+    let letters = first.trim_end_matches(|c: char| c.is_ascii_digit());
+    if letters.is_empty() || letters.len() == first.len() {
+        return (first, subs);
+    }
+    subs.insert(0, &first[letters.len()..]);
+    (letters, subs)
+}
+
+/// The Greek letter a word names (`theta` → θ, `Omega` → Ω); only the
+/// letters LaTeX has a command for, so that `\theta` is always valid.
+pub(crate) fn greek_letter(word: &str) -> Option<char> {
+    const GREEK: &[(&str, char)] = &[
+        ("alpha", 'α'),
+        ("beta", 'β'),
+        ("gamma", 'γ'),
+        ("delta", 'δ'),
+        ("epsilon", 'ε'),
+        ("zeta", 'ζ'),
+        ("eta", 'η'),
+        ("theta", 'θ'),
+        ("iota", 'ι'),
+        ("kappa", 'κ'),
+        ("lambda", 'λ'),
+        ("mu", 'μ'),
+        ("nu", 'ν'),
+        ("xi", 'ξ'),
+        ("pi", 'π'),
+        ("rho", 'ρ'),
+        ("sigma", 'σ'),
+        ("tau", 'τ'),
+        ("upsilon", 'υ'),
+        ("phi", 'φ'),
+        ("chi", 'χ'),
+        ("psi", 'ψ'),
+        ("omega", 'ω'),
+        ("Gamma", 'Γ'),
+        ("Delta", 'Δ'),
+        ("Theta", 'Θ'),
+        ("Lambda", 'Λ'),
+        ("Xi", 'Ξ'),
+        ("Pi", 'Π'),
+        ("Sigma", 'Σ'),
+        ("Upsilon", 'Υ'),
+        ("Phi", 'Φ'),
+        ("Psi", 'Ψ'),
+        ("Omega", 'Ω'),
+    ];
+    GREEK.iter().find(|(n, _)| *n == word).map(|(_, c)| *c)
+}
+
+/// Prime marks for a derivative at a point (`x'(0)`, `x''(0)`,
+/// `x'''(0)`); `None` from the fourth on, which the printers write with
+/// the order in parentheses.
+pub(crate) fn primes(order: u32) -> Option<&'static str> {
+    match order {
+        1 => Some("'"),
+        2 => Some("''"),
+        3 => Some("'''"),
+        _ => None,
+    }
+}
+
+/// `e` as an operand binding at least as tightly as `min` (`POWER` or
+/// more), bracketed when it binds looser.
 fn write_at(out: &mut String, e: &Expr, min: u8) {
     if level(e) < min {
         out.push('(');
         write_sum(out, e);
         out.push(')');
     } else {
-        write_sum(out, e);
+        write_power(out, e);
     }
 }
 
 fn write_sum(out: &mut String, e: &Expr) {
-    match e.node() {
-        Node::Add(terms) => {
-            // Textbook order: decreasing degree, the constant last.
-            let mut ordered: Vec<&Expr> = terms.iter().collect();
-            ordered.sort_by_key(|t| std::cmp::Reverse(degree(t)));
-            for (k, t) in ordered.iter().enumerate() {
-                let (c, rest) = t.split_coefficient();
-                if k == 0 {
-                    write_product(out, t);
-                } else if c.is_negative() {
-                    out.push_str(" - ");
-                    write_product(out, &Expr::mul(vec![Expr::num(c.neg()), rest]));
-                } else {
-                    out.push_str(" + ");
-                    write_product(out, t);
-                }
-            }
-        }
-        _ => write_product(out, e),
+    for (k, term) in signed_terms(e).iter().enumerate() {
+        out.push_str(term.sign(k, true));
+        write_term(out, term);
     }
 }
 
-fn write_product(out: &mut String, e: &Expr) {
-    match e.node() {
-        Node::Mul(factors) => {
-            let (c, _) = e.split_coefficient();
-            let mut numer: Vec<&Expr> = Vec::new();
-            let mut denom: Vec<Expr> = Vec::new();
-            for f in factors {
-                if f.as_number().is_some() {
-                    continue;
-                }
-                let (b, x) = f.split_power();
-                match x.as_number() {
-                    Some(n) if n.is_negative() => denom.push(Expr::pow(b, Expr::num(n.neg()))),
-                    _ => numer.push(f),
-                }
-            }
-            let mut first = true;
-            if c.is_negative() {
-                out.push('-');
-            }
-            let mag = if c.is_negative() { c.neg() } else { c.clone() };
-            if !mag.is_one() || !mag.is_exact() || numer.is_empty() {
-                write_number(out, &mag);
-                first = false;
-            }
-            for f in numer {
-                if !first {
-                    out.push('*');
-                }
-                write_at(out, f, POWER);
-                first = false;
-            }
-            for d in denom {
-                out.push('/');
-                write_at(out, &d, POWER + 1);
-            }
+fn write_term(out: &mut String, term: &Term) {
+    let mut first = true;
+    if term.shows_coefficient() {
+        write_number(out, &term.coefficient);
+        first = false;
+    }
+    for f in &term.numer {
+        if !first {
+            out.push('*');
         }
-        _ => write_power(out, e),
+        write_at(out, f, POWER);
+        first = false;
+    }
+    for d in &term.denom {
+        out.push('/');
+        write_at(out, d, POWER + 1);
     }
 }
 
 fn write_power(out: &mut String, e: &Expr) {
     match e.node() {
+        // (A negative numeric exponent never gets here: `signed_terms`
+        // moved it to a denominator.)
         Node::Pow(b, x) => {
-            if x.as_number() == Some(&Number::frac(1, 2)) {
+            if root_index(x) == Some(2) {
                 out.push_str("sqrt(");
                 write_sum(out, b);
                 out.push(')');
-                return;
-            }
-            if let Some(n) = x.as_number().filter(|n| n.is_negative()) {
-                out.push_str("1/");
-                write_at(out, &Expr::pow(b.clone(), Expr::num(n.neg())), POWER + 1);
                 return;
             }
             write_at(out, b, POWER + 1);
