@@ -3,7 +3,8 @@
 //! Owns: `Number` (exact rationals and visibly inexact floats), `Expr`
 //! (canonical by construction), the operations on it (diff, subs, expand,
 //! factor, collect, simplify with its rules, solve, limit, taylor, under
-//! assumptions), MATLAB-syntax printing, and `lower`, the one bridge from
+//! assumptions), printing (MATLAB text, LaTeX, and a 2-D Unicode form,
+//! sharing one layout), and `lower`, the one bridge from
 //! the syntax tree to `Expr`. It must not
 //! know about the language's values, frames or the terminal.
 
@@ -14,10 +15,12 @@ pub mod error;
 pub mod expand;
 pub mod expr;
 pub mod factor;
+pub mod latex;
 pub mod limit;
 pub mod lower;
 pub mod number;
 pub mod poly;
+pub mod pretty;
 pub mod print;
 pub mod rational;
 mod rules;
@@ -33,9 +36,11 @@ pub use error::{CasError, CasResult};
 pub use expand::expand;
 pub use expr::{Constant, Expr, Func, Node};
 pub use factor::{collect, factor, factor_list};
+pub use latex::to_latex;
 pub use limit::{limit, Point};
 pub use lower::{lower, LowerError};
 pub use number::Number;
+pub use pretty::to_pretty;
 pub use print::to_matlab;
 pub use rational::{cancel, numer_denom};
 pub use simplify::{normal, simplify, simplify_traced, Step, Trace};
