@@ -199,22 +199,27 @@ pub fn sym_from_double(v: f64) -> Expr {
     if !v.is_finite() {
         return Expr::num(Number::float(v));
     }
-    let small = |x: f64| -> Option<Number> {
-        let n = Number::from_decimal(x);
-        let r = n.as_rational()?;
-        (r.denom().bits() <= 16 && r.numer().bits() <= 53).then_some(n)
-    };
-    if let Some(n) = small(v) {
-        return Expr::num(n);
+    let plain = Number::from_decimal(v);
+    let modest = plain
+        .as_rational()
+        .is_some_and(|r| r.denom().bits() <= 16 && r.numer().bits() <= 53);
+    if modest || v == 0.0 {
+        return Expr::num(plain);
     }
-    if let Some(n) = small(v / std::f64::consts::PI) {
-        return Expr::num(n).times(&Expr::constant(Constant::Pi));
+    // p/q * pi and sqrt(p/q) with q up to 1000 that give back exactly v.
+    for q in 1..=1000i64 {
+        let qf = q as f64;
+        let p = (v / std::f64::consts::PI * qf).round();
+        if p != 0.0 && p.abs() < 1e9 && p / qf * std::f64::consts::PI == v {
+            return Expr::frac(p as i64, q).times(&Expr::constant(Constant::Pi));
+        }
+        let p = (v * v * qf).round();
+        if p > 0.0 && p < 1e9 && (p / qf).sqrt() == v.abs() {
+            let root = Expr::pow(Expr::frac(p as i64, q), Expr::frac(1, 2));
+            return if v < 0.0 { root.negate() } else { root };
+        }
     }
-    if let Some(n) = small(v * v) {
-        let root = Expr::pow(Expr::num(n), Expr::frac(1, 2));
-        return if v < 0.0 { root.negate() } else { root };
-    }
-    Expr::num(Number::from_decimal(v))
+    Expr::num(plain)
 }
 
 /// Whether a value takes part in symbolic arithmetic.

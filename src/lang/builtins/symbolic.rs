@@ -33,6 +33,8 @@ pub const BUILTINS: &[Builtin] = &[
     pure("solve", 1, VARIADIC, "solve(eq, x): roots of a polynomial equation or the solution of linear equations; S = solve(eqs, vars) is a struct, [a, b] = solve(...)", solve),
     pure("limit", 1, 4, "limit(f, x, a): the limit as x -> a (a may be Inf)", limit),
     pure("taylor", 1, VARIADIC, "taylor(f, x, a, 'Order', n): Taylor polynomial (terms below (x-a)^n; n = 6 by default)", taylor),
+    pure("pretty", 1, 1, "pretty(f): show f in two dimensions (fractions stacked, exponents raised)", pretty),
+    pure("latex", 1, 1, "latex(f): the LaTeX text of f", latex),
     pure("vpa", 1, 2, "vpa(f, d): numbers in f as decimals of d significant digits (at most 16 here)", vpa),
     pure("isAlways", 1, 1, "isAlways(cond): whether a symbolic equation or inequality holds for all values", is_always),
     pure("symvar", 1, 2, "symvar(f): the symbols in f, sorted; symvar(f, n): the n closest to x", symvar),
@@ -697,6 +699,56 @@ fn char_fn(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         } else {
             format!("[{}]", rows.join(", "))
         }
+    };
+    one(Value::str(&text))
+}
+
+/// Each element through a printer; a matrix as rows of elements.
+fn printed(
+    s: &SymValue,
+    print: fn(&Expr) -> String,
+    row: (&str, &str, &str),
+    rows_sep: &str,
+) -> String {
+    let (r, c) = s.size();
+    if r * c == 1 {
+        return match (s.rhs(), s.relation()) {
+            (Some(rhs), Some(rel)) => format!(
+                "{} {} {}",
+                print(&s.elements()[0]),
+                rel.symbol(),
+                print(&rhs[0])
+            ),
+            _ => print(&s.elements()[0]),
+        };
+    }
+    let lines: Vec<String> = (0..r)
+        .map(|i| {
+            let items: Vec<String> = (0..c).map(|j| print(&s.elements()[j * r + i])).collect();
+            format!("{}{}{}", row.0, items.join(row.1), row.2)
+        })
+        .collect();
+    lines.join(rows_sep)
+}
+
+fn pretty(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let s = to_sym(&args[0])?;
+    let text = printed(&s, cas::to_pretty, ("", "    ", ""), "\n\n");
+    ctx.print(&format!("{text}\n"));
+    Ok(Outputs::None)
+}
+
+fn latex(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let s = to_sym(&args[0])?;
+    let (r, c) = s.size();
+    let text = if r * c == 1 {
+        printed(&s, cas::to_latex, ("", "", ""), "")
+    } else {
+        format!(
+            "\\left(\\begin{{array}}{{{}}}{}\\end{{array}}\\right)",
+            "c".repeat(c),
+            printed(&s, cas::to_latex, ("", " & ", ""), "\\\\")
+        )
     };
     one(Value::str(&text))
 }
