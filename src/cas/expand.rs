@@ -7,10 +7,17 @@
 //! exhausting memory. It must not factor or cancel.
 
 use super::error::{CasError, CasResult};
+use std::collections::HashMap;
+
 use super::expr::{Expr, Func, Node};
+use super::number::Number;
 
 /// Most terms an expansion may produce.
 pub const MAX_TERMS: usize = 20_000;
+
+/// Most term-by-term products one multiplication may form (the work
+/// budget: `(x + 1)^2000` needs about 2·10^6, `(x + y + z)^300` far more).
+pub const MAX_PRODUCTS: usize = 2_000_000;
 
 /// `e` multiplied out.
 pub fn expand(e: &Expr) -> CasResult<Expr> {
@@ -76,24 +83,48 @@ fn terms_of(e: &Expr) -> Vec<Expr> {
     }
 }
 
-/// The product of already-expanded factors, multiplied out.
+/// The product of already-expanded factors, multiplied out. Like terms
+/// are gathered in a hash map by their coefficient-free part as they are
+/// formed, so the cost is one small product per pair of terms and the
+/// sort happens once, over the distinct terms of the answer.
 fn multiply_out(factors: &[Expr]) -> CasResult<Expr> {
     let mut acc = vec![Expr::int(1)];
     for f in factors {
         let terms = terms_of(f);
-        if acc.len().saturating_mul(terms.len()) > MAX_TERMS {
+        if acc.len().saturating_mul(terms.len()) > MAX_PRODUCTS {
             return Err(CasError::TooLarge {
                 what: "the expansion",
                 limit: MAX_TERMS,
             });
         }
-        acc = acc
-            .iter()
-            .flat_map(|a| terms.iter().map(move |t| a.times(t)))
-            .collect();
-        // Collect like terms as we go, so the work stays proportional to
-        // the size of the answer.
-        acc = terms_of(&Expr::add(acc));
+        let split: Vec<(Number, Expr)> = terms.iter().map(Expr::split_coefficient).collect();
+        let mut gathered: HashMap<Expr, Number> = HashMap::new();
+        for a in &acc {
+            let (ca, ra) = a.split_coefficient();
+            for (ct, rt) in &split {
+                let (cp, rp) = ra.times(rt).split_coefficient();
+                let c = ca.mul(ct).mul(&cp);
+                match gathered.get_mut(&rp) {
+                    Some(slot) => *slot = slot.add(&c),
+                    None => {
+                        gathered.insert(rp, c);
+                    }
+                }
+            }
+        }
+        if gathered.len() > MAX_TERMS {
+            return Err(CasError::TooLarge {
+                what: "the expansion",
+                limit: MAX_TERMS,
+            });
+        }
+        acc = terms_of(&Expr::add(
+            gathered
+                .into_iter()
+                .filter(|(_, c)| !(c.is_zero() && c.is_exact()))
+                .map(|(r, c)| Expr::num(c).times(&r))
+                .collect(),
+        ));
     }
     Ok(Expr::add(acc))
 }

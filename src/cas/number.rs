@@ -105,6 +105,10 @@ impl Number {
     /// `a + b` (inexact when either is).
     pub fn add(&self, other: &Number) -> Number {
         match (self, other) {
+            // Integers need no gcd (the reduction dominates big sums).
+            (Number::Rational(a), Number::Rational(b)) if a.is_integer() && b.is_integer() => {
+                Number::Rational(BigRational::from_integer(a.numer() + b.numer()))
+            }
             (Number::Rational(a), Number::Rational(b)) => Number::Rational(a + b),
             _ => Number::float(self.to_f64() + other.to_f64()),
         }
@@ -113,6 +117,9 @@ impl Number {
     /// `a * b`.
     pub fn mul(&self, other: &Number) -> Number {
         match (self, other) {
+            (Number::Rational(a), Number::Rational(b)) if a.is_integer() && b.is_integer() => {
+                Number::Rational(BigRational::from_integer(a.numer() * b.numer()))
+            }
             (Number::Rational(a), Number::Rational(b)) => Number::Rational(a * b),
             _ => Number::float(self.to_f64() * other.to_f64()),
         }
