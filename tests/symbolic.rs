@@ -214,6 +214,31 @@ fn matlab_function_makes_a_fast_numeric_handle() {
 }
 
 #[test]
+fn indexed_assignment_builds_symbolic_matrices() {
+    check(
+        "syms k1 k2\nK = sym(zeros(2));\nK(1,1) = k1 + k2; K(1,2) = -k2; K(2,1) = -k2; K(2,2) = k2;\nK",
+        "K =\n[ k1 + k2, -k2]\n[     -k2,  k2]\n",
+    );
+    // A double array becomes symbolic when a symbol goes in; growth pads with 0.
+    check(
+        "syms x\nA = [1 2; 3 4];\nA(2,2) = x",
+        "A =\n[ 1, 2]\n[ 3, x]\n",
+    );
+    check("syms x\nv(3) = x", "v =\n[ 0, 0, x]\n");
+}
+
+#[test]
+fn exact_complex_numbers() {
+    // 1/(1 + i) = (1 - i)/2; 1/(2 - 3i) = (2 + 3i)/13.
+    check("simplify(1/(1 + sym(1i)))", "ans = 1/2 - 1/2*i\n");
+    check("simplify(1/(2 - 3*sqrt(sym(-1))))", "ans = 2/13 + 3/13*i\n");
+    check("sqrt(sym(-4))", "ans = 2*i\n");
+    // (-8)^(3/2) = i^3 * 8^(3/2) = -16*sqrt(2)*i on the principal branch.
+    check("sym(-8)^(3/2)", "ans = -16*sqrt(2)*i\n");
+    check("double(sym(1i)^2)", "ans = -1\n");
+}
+
+#[test]
 fn refusals_are_clear_errors() {
     check_error("sym(2)^(10^10)", "exponent too large for exact arithmetic");
     check_error("1/sym(0)", "division by zero");

@@ -569,8 +569,15 @@ fn cmp_lists(a: &[Expr], b: &[Expr]) -> Ordering {
 /// `b^(p/q)` for rationals, as `c * n^(1/q)` with `c` rational and `n` an
 /// integer free of q-th powers (`12^(1/2)` → `2*3^(1/2)`, `3^(-1/2)` →
 /// `3^(1/2)/3`, `2^(3/2)` → `2*2^(1/2)`, `4^(1/2)` → `2`); `None` for
-/// negative bases, large roots or huge numbers.
+/// large roots or huge numbers. A negative base with a half-integer
+/// exponent takes the principal branch: `(-b)^(p/2) = i^p * b^(p/2)`
+/// (`sqrt(-4)` → `2*i`).
 fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
+    if b.is_negative() && e.denom() == &BigInt::from(2) {
+        let p = e.numer().to_i64()?;
+        let positive = rational_power(&-b, e)?;
+        return Some(Expr::pow(Expr::constant(Constant::I), Expr::int(p)).times(&positive));
+    }
     if b.is_negative() || b.is_zero() || e.denom() > &BigInt::from(12) {
         return None;
     }

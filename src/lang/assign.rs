@@ -407,6 +407,14 @@ fn assign_subs(current: Option<Value>, subs: &[Sub], v: Value) -> EvalResult<Val
         {
             Ok(Value::Func(f))
         }
+        (cur, rhs) if matches!(cur, Some(Value::Sym(_))) || matches!(rhs, Value::Sym(_)) => {
+            let mut target = match &cur {
+                None => super::symbolic::SymValue::matrix(0, 0, Vec::new()),
+                Some(c) => super::symbolic::to_sym(c)?,
+            };
+            target.assign(subs, &super::symbolic::to_sym(&rhs)?)?;
+            Ok(target.into_value())
+        }
         (cur, rhs) => {
             let rhs_arr = rhs.to_array()?;
             let mut arr = match cur {

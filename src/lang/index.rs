@@ -273,7 +273,7 @@ pub fn cell_index(v: &Value, subs: &[Sub]) -> EvalResult<Vec<Value>> {
 
 /// The shape after growing `shape` so that `subs` fit, and the linear
 /// positions written.
-fn plan_write(
+pub(crate) fn plan_write(
     shape: (usize, usize),
     subs: &[Sub],
     rhs_count: usize,
@@ -365,7 +365,12 @@ pub fn check_size(shape: (usize, usize)) -> EvalResult<()> {
 }
 
 /// Copy `data` (rows × cols, column-major) into a larger shape, filling with `fill`.
-fn regrow<T: Clone>(data: &mut Vec<T>, from: (usize, usize), to: (usize, usize), fill: T) {
+pub(crate) fn regrow<T: Clone>(
+    data: &mut Vec<T>,
+    from: (usize, usize),
+    to: (usize, usize),
+    fill: T,
+) {
     if from == to {
         return;
     }

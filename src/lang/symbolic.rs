@@ -164,6 +164,28 @@ impl SymValue {
         })
     }
 
+    /// `self(subs) = rhs`, growing with zeros as arrays do.
+    pub fn assign(&mut self, subs: &[super::index::Sub], rhs: &SymValue) -> EvalResult<()> {
+        if self.rhs.is_some() || rhs.rhs.is_some() {
+            return Err(invalid(
+                "Indexed assignment into symbolic equations is not supported.",
+            ));
+        }
+        let (shape, at) = super::index::plan_write((self.rows, self.cols), subs, rhs.data.len())?;
+        if rhs.data.len() != 1 && rhs.data.len() != at.len() {
+            return Err(super::error::ErrorKind::AssignCount.into());
+        }
+        super::index::check_size(shape)?;
+        super::index::regrow(&mut self.data, (self.rows, self.cols), shape, Expr::int(0));
+        self.rows = shape.0;
+        self.cols = shape.1;
+        self.vars = None;
+        for (n, &k) in at.iter().enumerate() {
+            self.data[k] = rhs.data[if rhs.data.len() == 1 { 0 } else { n }].clone();
+        }
+        Ok(())
+    }
+
     /// The value, with a 1×1 result kept symbolic.
     pub fn into_value(self) -> Value {
         Value::Sym(Rc::new(self))

@@ -6,7 +6,8 @@ use super::super::expr::{Expr, Node};
 use super::super::number::Number;
 use super::Rule;
 
-/// `1/(p + q*sqrt(c)) = (p - q*sqrt(c))/(p^2 - q^2*c)`
+/// `1/(p + q*sqrt(c)) = (p - q*sqrt(c))/(p^2 - q^2*c)`, `i` counting as
+/// `sqrt(-1)`
 pub const RATIONALISE: Rule = Rule {
     name: "rationalise the denominator",
     rewrite: "1/(p + q*sqrt(c)) = (p - q*sqrt(c))/(p^2 - c*q^2)",
@@ -28,8 +29,10 @@ fn surd_parts(e: &Expr) -> Option<(BigRational, BigRational, Expr)> {
         }
         let (c, rest) = t.split_coefficient();
         let (b, x) = rest.split_power();
-        let is_sqrt = b.as_number().is_some_and(Number::is_exact)
-            && x.as_number() == Some(&Number::frac(1, 2));
+        // i is sqrt(-1) here: 1/(p + q*i) = (p - q*i)/(p^2 + q^2).
+        let is_sqrt = (b.as_number().is_some_and(Number::is_exact)
+            && x.as_number() == Some(&Number::frac(1, 2)))
+            || matches!(rest.node(), Node::Const(super::super::expr::Constant::I));
         if !is_sqrt || q.is_some() {
             return None;
         }
