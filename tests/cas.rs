@@ -83,11 +83,11 @@ fn functions_at_exact_points() {
     );
     check(
         &Expr::call(Func::Cos, vec![pi.times(&Expr::frac(1, 4))]),
-        "1/2*sqrt(2)",
+        "sqrt(2)/2",
     );
     check(
         &Expr::call(Func::Sin, vec![pi.times(&Expr::frac(1, 3))]),
-        "1/2*sqrt(3)",
+        "sqrt(3)/2",
     );
     check(
         &Expr::call(Func::Cos, vec![pi.times(&Expr::frac(2, 3))]),

@@ -111,7 +111,7 @@ fn simplification() {
     check(s, "3*sin(t)^2 + 3*cos(t)^2 + t", "t + 3");
     check(s, "exp(a)*exp(b)", "exp(a + b)");
     check(s, "(x^2 - 1)/(x - 1)", "x + 1");
-    check(s, "1/(1 + sqrt(3))", "1/2*sqrt(3) - 1/2");
+    check(s, "1/(1 + sqrt(3))", "sqrt(3)/2 - 1/2");
     check(s, "C1*exp(2*t) + C2*exp(2*t)", "exp(2*t)*(C1 + C2)");
     check(s, "sqrt(x^2)", "abs(x)");
     let mut pos = Assumptions::new();
@@ -170,7 +170,7 @@ fn polynomial_roots() {
     );
     assert_eq!(
         roots("4*s^2 + 20*s + 12", "s"),
-        owned(&[("-1/2*sqrt(13) - 5/2", 1), ("1/2*sqrt(13) - 5/2", 1)])
+        owned(&[("-sqrt(13)/2 - 5/2", 1), ("sqrt(13)/2 - 5/2", 1)])
     );
     assert_eq!(
         roots("x^3 - x", "x"),
@@ -246,9 +246,9 @@ fn taylor_polynomials() {
     let t = |text: &str, order| {
         show(&cas::taylor(&e(text), "x", &Expr::int(0), order).expect("taylor"))
     };
-    assert_eq!(t("exp(x)", 4), "1/6*x^3 + 1/2*x^2 + x + 1");
-    assert_eq!(t("sin(x)", 6), "1/120*x^5 - 1/6*x^3 + x");
-    assert_eq!(t("cos(x)", 6), "1/24*x^4 - 1/2*x^2 + 1");
+    assert_eq!(t("exp(x)", 4), "x^3/6 + x^2/2 + x + 1");
+    assert_eq!(t("sin(x)", 6), "x^5/120 - x^3/6 + x");
+    assert_eq!(t("cos(x)", 6), "x^4/24 - x^2/2 + 1");
     assert_eq!(t("1/(1 - x)", 3), "x^2 + x + 1");
 }
 

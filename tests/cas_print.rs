@@ -102,7 +102,7 @@ fn latex_of_powers_and_roots() {
         ("x^(2/3)", r"x^{2/3}"),
         ("x^(1/3)", r"\sqrt[3]{x}"),
         ("sqrt(x + 1)", r"\sqrt{x+1}"),
-        ("sqrt(-2)", r"\sqrt{-2}"),
+        ("sqrt(-x)", r"\sqrt{-x}"),
         ("sin(t)^2", r"{\sin\left(t\right)}^{2}"),
         ("exp(t)^2", r"{\left({\mathrm{e}}^{t}\right)}^{2}"),
         ("exp(-t/2)", r"{\mathrm{e}}^{-\frac{t}{2}}"),
@@ -239,7 +239,7 @@ fn pretty_powers_and_roots() {
     check_pretty(&parse("x^(1/3)"), &["∛x"]);
     check_pretty(&parse("sqrt(3)"), &["√3"]);
     check_pretty(&parse("sqrt(x + 1)"), &["√(x + 1)"]);
-    check_pretty(&parse("sqrt(-2)"), &["√(-2)"]);
+    check_pretty(&parse("sqrt(-x)"), &["√(-x)"]);
     check_pretty(&parse("sin(t)^2"), &["sin(t)²"]);
     check_pretty(&parse("exp(t)^2"), &["    2", "⎛ t⎞", "⎝ℯ ⎠"]);
     check_pretty(&parse("exp(-t/2)"), &["  t", " -─", "  2", "ℯ"]);

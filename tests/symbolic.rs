@@ -39,9 +39,9 @@ fn doubles_become_the_exact_numbers_sym_gives() {
     check("sym(1.5)", "ans = 3/2\n");
     check("sym(1/3)", "ans = 1/3\n");
     check("sym(pi)", "ans = pi\n");
-    check("sym(pi/4)", "ans = 1/4*pi\n");
+    check("sym(pi/4)", "ans = pi/4\n");
     check("sym(sqrt(2))", "ans = sqrt(2)\n");
-    check("sym(-sqrt(3)/2)", "ans = -1/2*sqrt(3)\n");
+    check("sym(-sqrt(3)/2)", "ans = -sqrt(3)/2\n");
     check("sym(1e-10)", "ans = 1/10000000000\n");
     check("sym([1 0.5])", "ans =\n[ 1, 1/2]\n");
     check("sym('a')", "ans = a\n");
@@ -50,9 +50,9 @@ fn doubles_become_the_exact_numbers_sym_gives() {
 
 #[test]
 fn arithmetic_mixes_doubles_and_symbols_exactly() {
-    check("syms x\nx/2", "ans = 1/2*x\n");
+    check("syms x\nx/2", "ans = x/2\n");
     check("syms x\nx^2*x", "ans = x^3\n");
-    check("syms x\n0.1*x + x/10", "ans = 1/5*x\n");
+    check("syms x\n0.1*x + x/10", "ans = x/5\n");
     check("syms x\n(x + 1) - (1 + x)", "ans = 0\n");
     // (x + 1)^2 stays a power until expanded.
     check("syms x\n(x+1)^2", "ans = (x + 1)^2\n");
@@ -99,10 +99,10 @@ fn calculus() {
     check("syms x\nlimit((x^2-1)/(x-1), x, 1)", "ans = 2\n");
     check("syms x\nlimit(sin(x)/x, x, 0)", "ans = 1\n");
     check("syms x\nlimit(1/x, x, Inf)", "ans = 0\n");
-    check("syms x\ntaylor(sin(x))", "ans = 1/120*x^5 - 1/6*x^3 + x\n");
+    check("syms x\ntaylor(sin(x))", "ans = x^5/120 - x^3/6 + x\n");
     check(
         "syms x\ntaylor(exp(x), x, 'Order', 3)",
-        "ans = 1/2*x^2 + x + 1\n",
+        "ans = x^2/2 + x + 1\n",
     );
     check(
         "syms x\ntaylor(exp(x), x, 1, 'Order', 2)",
@@ -161,7 +161,7 @@ fn solving() {
     // The seed's overdamped case: 4s^2 + 20s + 12 = 0, s = (-5 ± sqrt(13))/2.
     check(
         "syms s\nsolve(4*s^2 + 20*s + 12 == 0, s)",
-        "ans =\n[ -1/2*sqrt(13) - 5/2]\n[  1/2*sqrt(13) - 5/2]\n",
+        "ans =\n[ -sqrt(13)/2 - 5/2]\n[  sqrt(13)/2 - 5/2]\n",
     );
     check("syms s\nsolve(s^2 + 16, s)", "ans =\n[ -4*i]\n[  4*i]\n");
     check("syms a x\nsolve(a*x == 3, x)", "ans = 3/a\n");
@@ -230,7 +230,7 @@ fn indexed_assignment_builds_symbolic_matrices() {
 #[test]
 fn exact_complex_numbers() {
     // 1/(1 + i) = (1 - i)/2; 1/(2 - 3i) = (2 + 3i)/13.
-    check("simplify(1/(1 + sym(1i)))", "ans = 1/2 - 1/2*i\n");
+    check("simplify(1/(1 + sym(1i)))", "ans = 1/2 - i/2\n");
     check("simplify(1/(2 - 3*sqrt(sym(-1))))", "ans = 2/13 + 3/13*i\n");
     check("sqrt(sym(-4))", "ans = 2*i\n");
     // (-8)^(3/2) = i^3 * 8^(3/2) = -16*sqrt(2)*i on the principal branch.

@@ -384,9 +384,9 @@ fn write_sum(out: &mut String, e: &Expr) {
 
 /// A term in MATLAB text: a rational coefficient leads when nothing is
 /// below the bar (`3/2*sin(4*t)`), or when a sum is below it (`2*(x + y)`
-/// would read back as `2*x + 2*y`); otherwise it splits across the bar
-/// (`F*t/(2*m*wn)`, `1/(2*sqrt(x))`). Several factors below the bar are
-/// grouped: `/(m*wn)`.
+/// would read back as `2*x + 2*y`), except that a unit fraction goes below
+/// (`x/2`, `pi/4`); otherwise it splits across the bar (`F*t/(2*m*wn)`,
+/// `1/(2*sqrt(x))`). Several factors below the bar are grouped: `/(m*wn)`.
 fn write_term(out: &mut String, term: &Term) {
     let factors = |out: &mut String, list: &[Expr], first: bool| {
         for (k, f) in list.iter().enumerate() {
@@ -412,6 +412,17 @@ fn write_term(out: &mut String, term: &Term) {
             let mut below = vec![Expr::num(q)];
             below.extend(term.denom.iter().cloned());
             write_denominator(out, &below);
+        }
+        // `x/2`, `sqrt(13)/2`, `pi/4`: a unit fraction goes below the bar.
+        Some(r)
+            if r.numer().is_one()
+                && !r.denom().is_one()
+                && !term.numer.is_empty()
+                && term.denom.is_empty() =>
+        {
+            factors(out, &term.numer, true);
+            out.push('/');
+            out.push_str(&r.denom().to_string());
         }
         _ => {
             let lead = term.shows_coefficient();

@@ -26,6 +26,7 @@ pub struct Rule {
 /// Every rule, in the order the driver tries them.
 pub const RULES: &[Rule] = &[
     trig::PYTHAGORAS,
+    trig::DOUBLE_ANGLE,
     exp::COMBINE,
     exp::POWER,
     surd::RATIONALISE,

@@ -10,6 +10,44 @@ pub const PYTHAGORAS: Rule = Rule {
     apply: pythagoras,
 };
 
+/// `c*sin(u)*cos(u) = c/2*sin(2*u)`
+pub const DOUBLE_ANGLE: Rule = Rule {
+    name: "double-angle formula",
+    rewrite: "2*sin(u)*cos(u) = sin(2*u)",
+    apply: double_angle,
+};
+
+fn double_angle(e: &Expr, _: &super::Assumptions) -> Option<Expr> {
+    let Node::Mul(factors) = e.node() else {
+        return None;
+    };
+    let argument = |f: &Expr, g: Func| match f.node() {
+        Node::Call(h, a) if *h == g && a.len() == 1 => Some(a[0].clone()),
+        _ => None,
+    };
+    for (i, f) in factors.iter().enumerate() {
+        let Some(u) = argument(f, Func::Sin) else {
+            continue;
+        };
+        let Some(j) = factors
+            .iter()
+            .position(|g| argument(g, Func::Cos).as_ref() == Some(&u))
+        else {
+            continue;
+        };
+        let mut out: Vec<Expr> = factors
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| *k != i && *k != j)
+            .map(|(_, x)| x.clone())
+            .collect();
+        out.push(Expr::frac(1, 2));
+        out.push(Expr::call(Func::Sin, vec![Expr::int(2).times(&u)]));
+        return Some(Expr::mul(out));
+    }
+    None
+}
+
 fn pythagoras(e: &Expr, _: &super::Assumptions) -> Option<Expr> {
     let Node::Add(terms) = e.node() else {
         return None;
