@@ -249,3 +249,15 @@ fn refusals_are_clear_errors() {
         "Conversion to logical from sym",
     );
 }
+
+#[test]
+fn deep_nesting_is_refused_not_a_stack_overflow() {
+    check_error(
+        "syms x\nf = x;\nfor k = 1:5000\n  f = sin(f);\nend",
+        "nested deeper than 2000 levels",
+    );
+    check_error(
+        "syms x\nf = x;\nfor k = 1:5000\n  f = 1/(f + 1);\nend",
+        "nested deeper than 2000 levels",
+    );
+}

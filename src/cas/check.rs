@@ -1,16 +1,28 @@
 //! Finding what the canonical constructors left unevaluated because it is
 //! undefined or too big: `0^-1` (division by zero) and exact powers such as
-//! `2^(10^10)`. The constructors never fail; operations that return to a
-//! user pass their result through `check` so the refusal becomes an error.
+//! `2^(10^10)`, and expressions nested deeper than the traversals'
+//! budget. The constructors never fail; operations that return to a user
+//! pass their result through `check` so the refusal becomes an error.
 //!
 //! Owns: the scan. It must not rewrite anything.
 
 use super::error::{CasError, CasResult};
 use super::expr::{Expr, Node};
 
-/// `Ok` when `e` holds no division by exact zero and no exact power too
-/// large to evaluate.
+/// Deepest nesting an expression may have (every traversal recurses, and
+/// the stack is finite).
+pub const MAX_DEPTH: u32 = 2_000;
+
+/// `Ok` when `e` is not nested too deeply and holds no division by exact
+/// zero and no exact power too large to evaluate.
 pub fn check(e: &Expr) -> CasResult<()> {
+    if e.depth() > MAX_DEPTH {
+        return Err(CasError::TooDeep { limit: MAX_DEPTH });
+    }
+    scan(e)
+}
+
+fn scan(e: &Expr) -> CasResult<()> {
     if let Node::Pow(b, x) = e.node() {
         if let (Some(bn), Some(xn)) = (b.as_number(), x.as_number()) {
             if bn.is_exact() && xn.is_exact() {
@@ -23,5 +35,5 @@ pub fn check(e: &Expr) -> CasResult<()> {
             }
         }
     }
-    e.children().iter().try_for_each(check)
+    e.children().iter().try_for_each(scan)
 }

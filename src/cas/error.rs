@@ -23,6 +23,12 @@ pub enum CasError {
         /// The power that was refused.
         expr: Expr,
     },
+    /// `f = x; for k = 1:5000, f = sin(f); end`.
+    #[error("expression nested deeper than {limit} levels")]
+    TooDeep {
+        /// The limit.
+        limit: u32,
+    },
     /// `expand((x + y + z)^200)`.
     #[error("{what} would have more than {limit} terms")]
     TooLarge {

@@ -135,17 +135,46 @@ pub enum Node {
 
 /// An expression in canonical form.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
-pub struct Expr(Rc<Node>);
+pub struct Expr(Rc<Inner>);
+
+/// A node with its depth (a leaf is 1), kept so that depth budgets cost
+/// nothing to check.
+#[derive(Debug, PartialEq, Eq, Hash)]
+struct Inner {
+    node: Node,
+    depth: u32,
+}
 
 impl Expr {
     /// The node.
     pub fn node(&self) -> &Node {
-        &self.0
+        &self.0.node
+    }
+
+    /// Nesting depth: 1 for a leaf, 1 + the deepest operand otherwise.
+    pub fn depth(&self) -> u32 {
+        self.0.depth
+    }
+
+    /// Wrap a node, recording its depth.
+    fn make(node: Node) -> Expr {
+        let below = match &node {
+            Node::Num(_) | Node::Const(_) | Node::Sym(_) => 0,
+            Node::Add(v) | Node::Mul(v) | Node::Call(_, v) => {
+                v.iter().map(Expr::depth).max().unwrap_or(0)
+            }
+            Node::Pow(b, e) => b.depth().max(e.depth()),
+            Node::Fun(_, _, a) => a.depth(),
+        };
+        Expr(Rc::new(Inner {
+            node,
+            depth: below.saturating_add(1),
+        }))
     }
 
     /// A number.
     pub fn num(n: Number) -> Expr {
-        Expr(Rc::new(Node::Num(n)))
+        Expr::make(Node::Num(n))
     }
 
     /// An exact integer.
@@ -160,17 +189,17 @@ impl Expr {
 
     /// A symbol.
     pub fn sym(name: &str) -> Expr {
-        Expr(Rc::new(Node::Sym(Rc::from(name))))
+        Expr::make(Node::Sym(Rc::from(name)))
     }
 
     /// The `order`-th derivative of the unknown function `name`, at `arg`.
     pub fn fun(name: &str, order: u32, arg: Expr) -> Expr {
-        Expr(Rc::new(Node::Fun(Rc::from(name), order, arg)))
+        Expr::make(Node::Fun(Rc::from(name), order, arg))
     }
 
     /// A constant.
     pub fn constant(c: Constant) -> Expr {
-        Expr(Rc::new(Node::Const(c)))
+        Expr::make(Node::Const(c))
     }
 
     /// The number, if this is one.
@@ -248,7 +277,7 @@ impl Expr {
         match out.len() {
             0 => Expr::int(0),
             1 => out.pop().unwrap_or_else(|| Expr::int(0)),
-            _ => Expr(Rc::new(Node::Add(out))),
+            _ => Expr::make(Node::Add(out)),
         }
     }
 
@@ -262,7 +291,7 @@ impl Expr {
                     let rest = if f.len() == 2 {
                         f[1].clone()
                     } else {
-                        Expr(Rc::new(Node::Mul(f[1..].to_vec())))
+                        Expr::make(Node::Mul(f[1..].to_vec()))
                     };
                     (n.clone(), rest)
                 }
@@ -285,7 +314,7 @@ impl Expr {
             Node::Mul(f) => factors.extend(f.iter().cloned()),
             _ => factors.push(rest.clone()),
         }
-        Expr(Rc::new(Node::Mul(factors)))
+        Expr::make(Node::Mul(factors))
     }
 
     /// Split a factor into base and exponent (`x^2` → (`x`, 2); `x` → (`x`, 1)).
@@ -409,7 +438,7 @@ impl Expr {
         if !(coefficient.is_one() && coefficient.is_exact()) {
             out.insert(0, Expr::num(coefficient));
         }
-        Expr(Rc::new(Node::Mul(out)))
+        Expr::make(Node::Mul(out))
     }
 
     /// A canonical power.
@@ -496,7 +525,7 @@ impl Expr {
             }
             _ => {}
         }
-        Expr(Rc::new(Node::Pow(base, exponent)))
+        Expr::make(Node::Pow(base, exponent))
     }
 
     /// A function call, with exact values at exact points folded
@@ -507,7 +536,7 @@ impl Expr {
                 return v;
             }
         }
-        Expr(Rc::new(Node::Call(f, args)))
+        Expr::make(Node::Call(f, args))
     }
 
     /// The total order of canonical forms: numbers, constants, symbols,
@@ -598,10 +627,10 @@ fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
     if inside.is_one() {
         return Some(Expr::num(c));
     }
-    let surd = Expr(Rc::new(Node::Pow(
+    let surd = Expr::make(Node::Pow(
         Expr::num(Number::Rational(BigRational::from_integer(inside))),
         Expr::frac(1, q),
-    )));
+    ));
     Some(Expr::with_coefficient(c, &surd))
 }
 

@@ -300,7 +300,13 @@ pub fn parse_text(text: &str) -> EvalResult<Expr> {
 /// `op a` on a symbolic operand.
 pub fn unary(op: UnOp, v: &SymValue) -> EvalResult<Value> {
     match op {
-        UnOp::Neg => Ok(v.map(&mut |e| Ok(e.negate()))?.into_value()),
+        UnOp::Neg => Ok(v
+            .map(&mut |e| {
+                let n = e.negate();
+                cas::check(&n)?;
+                Ok(n)
+            })?
+            .into_value()),
         UnOp::Plus => Ok(Value::Sym(Rc::new(v.clone()))),
         UnOp::Not => Err(type_error(
             "Operator '~' is not supported for symbolic expressions.",

@@ -170,7 +170,11 @@ fn one(v: Value) -> EvalResult<Outputs> {
     Ok(Outputs::One(v))
 }
 
+/// A symbolic result, checked (depth, division by zero, huge powers).
 fn sym_value(s: SymValue) -> EvalResult<Outputs> {
+    for e in s.elements().iter().chain(s.rhs().unwrap_or(&[])) {
+        cas::check(e)?;
+    }
     one(s.into_value())
 }
 
