@@ -40,6 +40,16 @@ pub fn expand(e: &Expr) -> CasResult<Expr> {
             if !matches!(b.node(), Node::Add(_)) {
                 return Ok(e.clone());
             }
+            // A sum with a symbolic term has at least n + 1 terms in its
+            // n-th power (the powers of that term stay distinct): refuse
+            // before doing the work.
+            let symbolic = matches!(b.node(), Node::Add(t) if t.iter().any(|x| !x.is_constant()));
+            if symbolic && n.unsigned_abs() >= MAX_TERMS as u64 {
+                return Err(CasError::TooLarge {
+                    what: "the expansion",
+                    limit: MAX_TERMS,
+                });
+            }
             let power = power_of_sum(b, n.unsigned_abs())?;
             Ok(if n < 0 {
                 Expr::pow(power, Expr::int(-1))

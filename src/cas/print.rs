@@ -2,9 +2,19 @@
 //! the same `Expr`.
 //!
 //! Owns: the textual form `3/2*sin(4*t)`, `x^2 - 2*x + 1`,
-//! `exp(-t)*cos(2*t)`, `sqrt(3)`: a coefficient first (as `p/q*`),
-//! negative powers as division, exponent 1/2 as `sqrt`, and `-` for
-//! negative terms. Terms print in canonical order with the constant last.
+//! `exp(-t)*cos(2*t)`, `sqrt(3)`, `x/2`: a coefficient first (as `p/q*`;
+//! a unit fraction `1/q` as `/q` after the factors), negative powers as
+//! division, exponent 1/2 as `sqrt`, and `-` for negative terms.
+//!
+//! The order (the same in all three printers):
+//! - terms by decreasing total degree in the symbols, ties in graded
+//!   lexicographic order (`a^3 + 3*a^2*b + 3*a*b^2 + b^3`); a derivative
+//!   counts its order (`diff(x(t), t, 2) + 16*x(t)`); constants last —
+//!   irrational ones, then the number, then imaginary ones (`2 + 2*sqrt(3)*i`);
+//! - factors: numbers and surds, `pi`, symbols and their powers,
+//!   exponentials, sums, other functions, unknown functions, and `i` last
+//!   (`sqrt(3)*exp(2*t)*sin(2*sqrt(3)*t)`, `exp(-t)*(C1*cos(2*t) +
+//!   C2*sin(2*t))`).
 //!
 //! It also owns the layout decisions the LaTeX (`latex.rs`) and 2-D
 //! (`pretty.rs`) printers share with it, so that the three agree: the
