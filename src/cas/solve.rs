@@ -226,8 +226,30 @@ fn numeric_roots(c: &[Expr]) -> Vec<Expr> {
     let Some(coeffs) = coeffs else {
         return Vec::new();
     };
-    aberth(&coeffs)
-        .into_iter()
+    let mut z = aberth(&coeffs);
+    // Real coefficients: complex roots come in exact conjugate pairs.
+    let mut paired = vec![false; z.len()];
+    for k in 0..z.len() {
+        if paired[k] || z[k].im <= 1e-12 * z[k].norm().max(1.0) {
+            continue;
+        }
+        let partner = (0..z.len())
+            .filter(|&j| j != k && !paired[j] && z[j].im < 0.0)
+            .min_by(|&a, &b| {
+                (z[a] - z[k].conj())
+                    .norm()
+                    .total_cmp(&(z[b] - z[k].conj()).norm())
+            });
+        if let Some(j) = partner {
+            let re = (z[k].re + z[j].re) / 2.0;
+            let im = (z[k].im - z[j].im) / 2.0;
+            z[k] = Complex64::new(re, im);
+            z[j] = Complex64::new(re, -im);
+            paired[k] = true;
+            paired[j] = true;
+        }
+    }
+    z.into_iter()
         .map(|z| {
             let re = Expr::num(Number::float(z.re));
             if z.im.abs() <= 1e-12 * z.norm().max(1.0) {

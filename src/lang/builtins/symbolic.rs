@@ -504,7 +504,7 @@ fn collect(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     sym_value(f.map(&mut |e| Ok(cas::collect(e, &var)))?)
 }
 
-fn solve(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+fn solve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
     let eqs = to_sym(&args[0])?;
     let mut vars: Vec<String> = Vec::new();
     for a in &args[1..] {
@@ -552,7 +552,15 @@ fn solve(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
     }
     if let ([eq], [x]) = (zeros.as_slice(), vars.as_slice()) {
         let roots = match cas::solve_polynomial(eq, x) {
-            Ok(r) => r.into_iter().map(|r| r.value).collect::<Vec<_>>(),
+            Ok(r) => {
+                if r.iter().any(|root| !root.exact) {
+                    ctx.warn(&format!(
+                        "solve: no exact roots found for {}; the roots shown are numeric",
+                        cas::to_matlab(eq)
+                    ));
+                }
+                r.into_iter().map(|r| r.value).collect::<Vec<_>>()
+            }
             Err(cas::CasError::NotPolynomial { .. }) => {
                 // Not a polynomial: maybe linear in x after all (a*x = b).
                 cas::solve_linear(std::slice::from_ref(eq), &[x.as_str()])?
