@@ -38,7 +38,7 @@ pub use expr::{Constant, Expr, Func, Node};
 pub use factor::{collect, factor, factor_list};
 pub use latex::to_latex;
 pub use limit::{limit, Point};
-pub use lower::{lower, LowerError};
+pub use lower::{lower, lower_with, Hook, LowerError};
 pub use number::Number;
 pub use pretty::to_pretty;
 pub use print::to_matlab;

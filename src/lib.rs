@@ -32,5 +32,6 @@ pub mod cas;
 pub mod diag;
 pub mod lang;
 pub mod numeric;
+pub mod ode;
 pub mod session;
 pub mod syntax;

@@ -6,6 +6,7 @@
 
 pub mod ast;
 mod error;
+pub mod legacy;
 mod parse_error;
 mod parser;
 mod precheck;

@@ -96,6 +96,21 @@ impl Assumptions {
         self.facts.iter().map(|(k, v)| (&**k, *v))
     }
 
+    /// The sign of `e`: from its value when it is a constant (`sqrt(13) - 5`
+    /// is negative), otherwise from the assumptions (`sign_of`).
+    pub fn decide_sign(&self, e: &Expr) -> Sign {
+        if e.is_zero() {
+            return Sign::Zero;
+        }
+        match e.eval_f64(&|_| None) {
+            Some(v) if v.is_nan() => Sign::Unknown,
+            Some(v) if v > 0.0 => Sign::Positive,
+            Some(v) if v < 0.0 => Sign::Negative,
+            Some(_) => Sign::Zero,
+            None => self.sign_of(e),
+        }
+    }
+
     /// What can be said of the sign of `e`.
     pub fn sign_of(&self, e: &Expr) -> Sign {
         match e.node() {

@@ -45,6 +45,19 @@ pub enum LowerError {
 
 /// Read a parsed expression as an `Expr`.
 pub fn lower(e: &SExpr) -> Result<Expr, LowerError> {
+    lower_with(e, &|_| None)
+}
+
+/// What a caller reads its own way before `lower_with` does: the ODE layer
+/// reads unknown functions (`x` as `x(t)`, `odelab_D(x, 2)`).
+pub type Hook<'a> = dyn Fn(&SExpr) -> Option<Result<Expr, LowerError>> + 'a;
+
+/// `lower`, asking `hook` first at every node.
+pub fn lower_with(e: &SExpr, hook: &Hook) -> Result<Expr, LowerError> {
+    if let Some(done) = hook(e) {
+        return done;
+    }
+    let lower = |x: &SExpr| lower_with(x, hook);
     let unsupported = |what: &str| LowerError::Unsupported {
         what: what.to_string(),
         span: e.span,

@@ -20,6 +20,7 @@ mod graphics;
 mod io;
 mod lanes;
 mod linalg;
+mod ode;
 mod operators;
 mod polynomial;
 mod reduce;
@@ -161,6 +162,7 @@ fn table() -> &'static Table {
             functional::BUILTINS,
             graphics::BUILTINS,
             symbolic::BUILTINS,
+            ode::BUILTINS,
         ] {
             entries.extend_from_slice(family);
         }

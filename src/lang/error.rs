@@ -115,6 +115,9 @@ pub enum ErrorKind {
     /// The algebra refused, e.g. `sym(2)^(10^10)` or `1/sym(0)`.
     #[error("{0}")]
     Cas(crate::cas::CasError),
+    /// `dsolve` refused, e.g. `dsolve('D2x + x*Dx = 0')`.
+    #[error("{0}")]
+    Ode(crate::ode::OdeError),
     /// `end` outside an index, `break` outside a loop and the like.
     #[error("{message}")]
     Misplaced {
@@ -153,6 +156,12 @@ impl From<ErrorKind> for EvalError {
 impl From<crate::cas::CasError> for EvalError {
     fn from(e: crate::cas::CasError) -> Self {
         ErrorKind::Cas(e).into()
+    }
+}
+
+impl From<crate::ode::OdeError> for EvalError {
+    fn from(e: crate::ode::OdeError) -> Self {
+        ErrorKind::Ode(e).into()
     }
 }
 

@@ -1,0 +1,21 @@
+//! Closed-form solutions of linear constant-coefficient ODEs, with the
+//! steps that lead there, the damping classification and a check by
+//! substitution of every answer.
+//!
+//! Owns: reading an ODE (`linear`), the characteristic roots and real
+//! basis (`homogeneous`), undetermined coefficients with resonance
+//! (`particular`), the driver (`solve`), the classification (`classify`)
+//! and the input forms (`input`: legacy strings, prime notation). It must
+//! not know about the language's values or the terminal.
+
+pub mod classify;
+pub mod error;
+pub mod homogeneous;
+pub mod input;
+pub mod linear;
+pub mod particular;
+pub mod solve;
+
+pub use classify::{Classification, Regime};
+pub use error::{OdeError, OdeResult};
+pub use solve::{dsolve, Problem, Solution, Step};

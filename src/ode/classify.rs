@@ -1,0 +1,123 @@
+//! Damping classification of a second-order equation `a2 x'' + a1 x' +
+//! a0 x = f`: ωn = √(a0/a2), ζ = a1 / (2√(a0·a2)), ωd = ωn√(1 − ζ²), and
+//! the regime by the sign of the discriminant a1² − 4·a0·a2 — undamped,
+//! underdamped, critically damped, overdamped, or negatively damped
+//! (a1/a2 < 0: the response grows, as in the seed's `D2x - 4Dx + 16x`).
+//!
+//! Owns: `Classification` and `classify`. It must not solve the equation.
+
+use crate::cas::{self, Assumptions, Expr, Sign};
+
+use super::linear::LinearOde;
+
+/// The damping regime.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Regime {
+    /// No damping term: a pure oscillation.
+    Undamped,
+    /// ζ < 1: a decaying oscillation.
+    Underdamped,
+    /// ζ = 1: the fastest return without oscillating.
+    CriticallyDamped,
+    /// ζ > 1: a slow return without oscillating.
+    Overdamped,
+    /// Damping of the wrong sign: the response grows.
+    NegativelyDamped,
+    /// a0/a2 < 0: no oscillation about a stable rest point.
+    Unstable,
+}
+
+impl Regime {
+    /// The name used in JSON and in the explained steps.
+    pub fn name(self) -> &'static str {
+        match self {
+            Regime::Undamped => "undamped",
+            Regime::Underdamped => "underdamped",
+            Regime::CriticallyDamped => "critically damped",
+            Regime::Overdamped => "overdamped",
+            Regime::NegativelyDamped => "negatively damped (unstable)",
+            Regime::Unstable => "unstable (negative stiffness)",
+        }
+    }
+}
+
+/// The second-order figures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Classification {
+    /// The regime.
+    pub regime: Regime,
+    /// Natural frequency ωn (rad per unit of the variable).
+    pub omega_n: Expr,
+    /// Damping ratio ζ.
+    pub zeta: Expr,
+    /// Damped frequency ωd, for underdamped motion.
+    pub omega_d: Option<Expr>,
+    /// The discriminant a1² − 4·a0·a2.
+    pub discriminant: Expr,
+    /// Why, in a sentence.
+    pub reason: String,
+}
+
+fn sign(e: &Expr, a: &Assumptions) -> Sign {
+    a.decide_sign(e)
+}
+
+/// The classification of a second-order equation (`None` for other orders
+/// or when the signs are not decided).
+pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
+    if ode.order() != 2 {
+        return None;
+    }
+    let (a0, a1, a2) = (&ode.coeffs[0], &ode.coeffs[1], &ode.coeffs[2]);
+    let s = |e: Expr| cas::simplify(&e, a);
+    let omega_n = s(Expr::pow(a0.divide(a2), Expr::frac(1, 2)));
+    let zeta = s(a1.divide(&Expr::int(2).times(&Expr::pow(a0.times(a2), Expr::frac(1, 2)))));
+    let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
+    let stiffness = sign(&a0.divide(a2), a);
+    let damping = sign(&cas::normal(&a1.divide(a2)), a);
+    let d = cas::to_matlab(&disc);
+    let (regime, reason) = if stiffness == Sign::Negative {
+        (
+            Regime::Unstable,
+            "a0/a2 < 0: the restoring force pushes away from rest".to_string(),
+        )
+    } else if damping == Sign::Negative {
+        (
+            Regime::NegativelyDamped,
+            "the damping coefficient has the opposite sign to the inertia: the response grows"
+                .to_string(),
+        )
+    } else if damping == Sign::Zero {
+        (Regime::Undamped, "no damping term: zeta = 0".to_string())
+    } else {
+        match sign(&disc, a) {
+            Sign::Negative => (
+                Regime::Underdamped,
+                format!("a1^2 - 4*a0*a2 = {d} < 0, so zeta < 1"),
+            ),
+            Sign::Zero => (
+                Regime::CriticallyDamped,
+                "a1^2 - 4*a0*a2 = 0, so zeta = 1".to_string(),
+            ),
+            Sign::Positive => (
+                Regime::Overdamped,
+                format!("a1^2 - 4*a0*a2 = {d} > 0, so zeta > 1"),
+            ),
+            _ => return None,
+        }
+    };
+    let omega_d = matches!(regime, Regime::Underdamped | Regime::Undamped).then(|| {
+        s(omega_n.times(&Expr::pow(
+            Expr::int(1).minus(&zeta.times(&zeta)),
+            Expr::frac(1, 2),
+        )))
+    });
+    Some(Classification {
+        regime,
+        omega_n,
+        zeta,
+        omega_d,
+        discriminant: disc,
+        reason,
+    })
+}

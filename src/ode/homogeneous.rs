@@ -1,0 +1,151 @@
+//! The homogeneous solution: the characteristic polynomial's roots, exact
+//! where `cas::solve` finds them, turned into a real basis — `t^j*exp(r*t)`
+//! for a real root of multiplicity m (j < m), and `t^j*exp(a*t)*cos(b*t)`,
+//! `t^j*exp(a*t)*sin(b*t)` for a conjugate pair a ± b·i.
+//!
+//! Owns: `CharRoot` and `basis`. Roots with symbolic parts are sorted into
+//! real and complex by what the assumptions say of their signs; when
+//! nothing decides, it is an error naming the expression, never a silently
+//! complex answer.
+
+use crate::cas::{self, Assumptions, Constant, Expr, Func, Sign};
+
+use super::error::{OdeError, OdeResult};
+use super::linear::LinearOde;
+
+/// The characteristic variable's name (not a name users type).
+pub const CHAR_VAR: &str = "odelab_r";
+
+/// A root of the characteristic polynomial, split into real and imaginary
+/// parts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CharRoot {
+    /// Real part.
+    pub re: Expr,
+    /// Imaginary part (zero for a real root).
+    pub im: Expr,
+    /// Multiplicity.
+    pub multiplicity: u32,
+    /// Whether exact.
+    pub exact: bool,
+}
+
+impl CharRoot {
+    /// The root as one expression `re + im*i`.
+    pub fn value(&self) -> Expr {
+        self.re.plus(&self.im.times(&Expr::constant(Constant::I)))
+    }
+}
+
+/// The characteristic polynomial `Σ a_k r^k` in `CHAR_VAR`.
+pub fn characteristic(ode: &LinearOde) -> Expr {
+    let r = Expr::sym(CHAR_VAR);
+    cas::poly::from_coefficients(&ode.coeffs, &r)
+}
+
+/// The roots of the characteristic polynomial (each conjugate pair once,
+/// with positive imaginary part), real roots first by value.
+pub fn roots(ode: &LinearOde, a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
+    let p = characteristic(ode);
+    // The quadratic case with symbolic coefficients decides its
+    // discriminant's sign from the assumptions.
+    if ode.order() == 2 && ode.coeffs.iter().any(|c| !c.is_constant()) {
+        return symbolic_quadratic(&ode.coeffs, a);
+    }
+    let found = cas::solve_polynomial(&p, CHAR_VAR)?;
+    let mut out = Vec::new();
+    for r in found {
+        let (re, im) = cas::solve::re_im(&r.value);
+        let (re, im) = (cas::simplify(&re, a), cas::simplify(&im, a));
+        let sign = a.decide_sign(&im);
+        match sign {
+            Sign::Zero => out.push(CharRoot {
+                re,
+                im: Expr::int(0),
+                multiplicity: r.multiplicity,
+                exact: r.exact,
+            }),
+            Sign::Positive => out.push(CharRoot {
+                re,
+                im,
+                multiplicity: r.multiplicity,
+                exact: r.exact,
+            }),
+            Sign::Negative => {}
+            _ => return Err(OdeError::UndecidedSign { expr: im }),
+        }
+    }
+    Ok(out)
+}
+
+/// `a2 r^2 + a1 r + a0` with symbolic coefficients.
+fn symbolic_quadratic(c: &[Expr], a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
+    let (a0, a1, a2) = (&c[0], &c[1], &c[2]);
+    let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
+    let two_a = Expr::int(2).times(a2);
+    let re = cas::simplify(&a1.negate().divide(&two_a), a);
+    let sign = a.decide_sign(&disc);
+    let root = |d: &Expr| cas::simplify(&Expr::pow(d.clone(), Expr::frac(1, 2)).divide(&two_a), a);
+    Ok(match sign {
+        Sign::Zero => vec![CharRoot {
+            re,
+            im: Expr::int(0),
+            multiplicity: 2,
+            exact: true,
+        }],
+        Sign::Positive => {
+            let s = root(&disc);
+            vec![
+                CharRoot {
+                    re: cas::simplify(&re.minus(&s), a),
+                    im: Expr::int(0),
+                    multiplicity: 1,
+                    exact: true,
+                },
+                CharRoot {
+                    re: cas::simplify(&re.plus(&s), a),
+                    im: Expr::int(0),
+                    multiplicity: 1,
+                    exact: true,
+                },
+            ]
+        }
+        Sign::Negative => vec![CharRoot {
+            re,
+            im: root(&cas::normal(&disc.negate())),
+            multiplicity: 1,
+            exact: true,
+        }],
+        _ => return Err(OdeError::UndecidedSign { expr: disc }),
+    })
+}
+
+/// The real basis of the homogeneous solutions, in the order the constants
+/// are numbered: for each root in turn, increasing powers of t; `cos`
+/// before `sin`.
+pub fn basis(roots: &[CharRoot], var: &str) -> Vec<Expr> {
+    let t = Expr::sym(var);
+    let mut out = Vec::new();
+    for r in roots {
+        let growth = if r.re.is_zero() {
+            Expr::int(1)
+        } else {
+            Expr::call(Func::Exp, vec![r.re.times(&t)])
+        };
+        for j in 0..r.multiplicity {
+            let power = Expr::pow(t.clone(), Expr::int(i64::from(j)));
+            if r.im.is_zero() {
+                out.push(power.times(&growth));
+            } else {
+                let w = r.im.times(&t);
+                out.push(
+                    power
+                        .times(&growth)
+                        .times(&Expr::call(Func::Cos, vec![w.clone()])),
+                );
+                out.push(power.times(&growth).times(&Expr::call(Func::Sin, vec![w])));
+            }
+        }
+    }
+    out
+}

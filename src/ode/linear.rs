@@ -1,0 +1,156 @@
+//! Linear constant-coefficient ODEs: `a_n x⁽ⁿ⁾ + … + a_1 x' + a_0 x = f(t)`,
+//! read off an equation in canonical form, and the operator `L` applied to
+//! a candidate.
+//!
+//! Owns: `LinearOde` and its extraction (which refuses nonlinear terms and
+//! variable coefficients, naming the term). It must not solve anything.
+
+use crate::cas::{self, Expr, Node};
+
+use super::error::{OdeError, OdeResult};
+
+/// `Σ coeffs[k] * x^(k) = forcing`, in the unknown `x` of `var`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearOde {
+    /// The unknown function's name.
+    pub unknown: String,
+    /// The independent variable.
+    pub var: String,
+    /// `a_0, a_1, …, a_n` (free of `var` and of the unknown), `a_n ≠ 0`.
+    pub coeffs: Vec<Expr>,
+    /// The right-hand side `f(t)`.
+    pub forcing: Expr,
+}
+
+impl LinearOde {
+    /// The order `n`.
+    pub fn order(&self) -> usize {
+        self.coeffs.len().saturating_sub(1)
+    }
+
+    /// Whether `f = 0`.
+    pub fn is_homogeneous(&self) -> bool {
+        self.forcing.is_zero()
+    }
+
+    /// `L[y] = Σ a_k y^(k)`.
+    pub fn apply(&self, y: &Expr) -> Expr {
+        let mut terms = Vec::with_capacity(self.coeffs.len());
+        let mut d = y.clone();
+        for (k, a) in self.coeffs.iter().enumerate() {
+            if k > 0 {
+                d = cas::differentiate(&d, &self.var);
+            }
+            if !a.is_zero() {
+                terms.push(a.times(&d));
+            }
+        }
+        Expr::add(terms)
+    }
+
+    /// The equation as MATLAB text, `diff(x(t), t, 2) + 16*x(t) == 0`.
+    pub fn text(&self) -> String {
+        let lhs = Expr::add(
+            self.coeffs
+                .iter()
+                .enumerate()
+                .map(|(k, a)| a.times(&Expr::fun(&self.unknown, k as u32, Expr::sym(&self.var))))
+                .collect(),
+        );
+        format!(
+            "{} == {}",
+            cas::to_matlab(&lhs),
+            cas::to_matlab(&self.forcing)
+        )
+    }
+}
+
+/// The unknown functions an expression mentions, in order of appearance.
+pub fn unknowns_in(e: &Expr, out: &mut Vec<String>) {
+    if let Node::Fun(name, _, arg) = e.node() {
+        if !out.iter().any(|n| n == &**name) {
+            out.push(name.to_string());
+        }
+        unknowns_in(arg, out);
+        return;
+    }
+    for c in e.children() {
+        unknowns_in(&c, out);
+    }
+}
+
+/// Read `lhs - rhs = 0` as a linear constant-coefficient ODE in `unknown`.
+pub fn extract(residual: &Expr, unknown: &str, var: &str) -> OdeResult<LinearOde> {
+    let expanded = cas::expand(residual)?;
+    let terms = match expanded.node() {
+        Node::Add(t) => t.clone(),
+        _ => vec![expanded.clone()],
+    };
+    let mut coeffs: Vec<Vec<Expr>> = Vec::new();
+    let mut forcing = Vec::new();
+    let not_linear = |t: &Expr| OdeError::NotLinear {
+        unknown: unknown.to_string(),
+        term: t.clone(),
+    };
+    for t in &terms {
+        let factors = match t.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![t.clone()],
+        };
+        let mut derivative: Option<u32> = None;
+        let mut rest = Vec::new();
+        for f in &factors {
+            match f.node() {
+                Node::Fun(name, k, arg) if &**name == unknown => {
+                    if derivative.is_some() {
+                        return Err(not_linear(t));
+                    }
+                    if arg.as_symbol() != Some(var) {
+                        return Err(OdeError::NotAnOde(format!(
+                            "the equation mentions {} — a value at a point belongs in a condition",
+                            cas::to_matlab(f)
+                        )));
+                    }
+                    derivative = Some(*k);
+                }
+                _ if !f.free_of(unknown) => return Err(not_linear(t)),
+                _ => rest.push(f.clone()),
+            }
+        }
+        let c = Expr::mul(rest);
+        match derivative {
+            None => forcing.push(c.negate()),
+            Some(k) => {
+                if !c.free_of(var) {
+                    return Err(OdeError::VariableCoefficient {
+                        var: var.to_string(),
+                        term: t.clone(),
+                    });
+                }
+                let k = k as usize;
+                if coeffs.len() <= k {
+                    coeffs.resize(k + 1, Vec::new());
+                }
+                coeffs[k].push(c);
+            }
+        }
+    }
+    let mut coeffs: Vec<Expr> = coeffs
+        .into_iter()
+        .map(|c| cas::normal(&Expr::add(c)))
+        .collect();
+    while coeffs.last().is_some_and(Expr::is_zero) {
+        coeffs.pop();
+    }
+    if coeffs.len() < 2 {
+        return Err(OdeError::NotAnOde(format!(
+            "no derivative of {unknown} with respect to {var} in the equation"
+        )));
+    }
+    Ok(LinearOde {
+        unknown: unknown.to_string(),
+        var: var.to_string(),
+        coeffs,
+        forcing: cas::normal(&Expr::add(forcing)),
+    })
+}

@@ -1,0 +1,192 @@
+//! A particular solution by undetermined coefficients: the forcing split
+//! into families `t^d * exp(a*t) * (cos(b*t) | sin(b*t))`, a trial
+//! `t^s * (polynomial of degree d) * exp(a*t) * (cos + sin)` for each,
+//! multiplied by `t^s` when `a + b·i` is a characteristic root of
+//! multiplicity `s` (resonance), and its coefficients from equating like
+//! terms — a linear system solved exactly.
+//!
+//! Owns: the families, the trials and their coefficients. It must not
+//! accept a forcing term outside the families: that is an error naming it.
+
+use crate::cas::{self, Expr, Func, Node};
+
+use super::error::{OdeError, OdeResult};
+use super::homogeneous::CharRoot;
+use super::linear::LinearOde;
+
+/// One family of forcing terms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Family {
+    /// The exponential rate `a`.
+    pub rate: Expr,
+    /// The frequency `b` (zero: no trigonometric factor).
+    pub frequency: Expr,
+    /// Highest power of t.
+    pub degree: u32,
+    /// The forcing terms of the family.
+    pub terms: Vec<Expr>,
+    /// The resonance multiplicity `s` (set by `trial`).
+    pub resonance: u32,
+}
+
+/// How one forcing term is built: (rate, frequency, degree).
+fn shape_of(term: &Expr, t: &str) -> OdeResult<(Expr, Expr, u32)> {
+    let unsupported = || OdeError::UnsupportedForcing { term: term.clone() };
+    let factors = match term.node() {
+        Node::Mul(f) => f.clone(),
+        _ => vec![term.clone()],
+    };
+    let mut rate = Expr::int(0);
+    let mut frequency = Expr::int(0);
+    let mut degree = 0u32;
+    let mut trig = false;
+    // The coefficient of t in a linear argument u = c*t.
+    let linear = |u: &Expr| -> Option<Expr> {
+        let c = cas::differentiate(u, t);
+        let rest = cas::normal(&u.minus(&c.times(&Expr::sym(t))));
+        (c.free_of(t) && rest.is_zero()).then_some(c)
+    };
+    for f in &factors {
+        if f.free_of(t) {
+            continue;
+        }
+        let (b, p) = f.split_power();
+        match b.node() {
+            Node::Sym(s) if &**s == t => {
+                let k = p
+                    .as_number()
+                    .and_then(|n| n.as_i64())
+                    .filter(|k| (0..=64).contains(k));
+                degree += k.ok_or_else(unsupported)? as u32;
+            }
+            Node::Call(Func::Exp, a) if p.is_int(1) => {
+                rate = rate.plus(&linear(&a[0]).ok_or_else(unsupported)?);
+            }
+            Node::Call(Func::Sin | Func::Cos, a) if p.is_int(1) && !trig => {
+                frequency = linear(&a[0]).ok_or_else(unsupported)?;
+                trig = true;
+            }
+            _ => return Err(unsupported()),
+        }
+    }
+    Ok((cas::normal(&rate), cas::normal(&frequency), degree))
+}
+
+/// The forcing's terms grouped into families.
+pub fn families(forcing: &Expr, t: &str) -> OdeResult<Vec<Family>> {
+    let expanded = cas::expand(forcing)?;
+    let terms = match expanded.node() {
+        Node::Add(v) => v.clone(),
+        _ if expanded.is_zero() => Vec::new(),
+        _ => vec![expanded.clone()],
+    };
+    let mut out: Vec<Family> = Vec::new();
+    for term in terms {
+        let (rate, mut frequency, degree) = shape_of(&term, t)?;
+        // cos(-b t) = cos(b t), sin(-b t) = -sin(b t): one family for ±b.
+        if frequency.eval_f64(&|_| None).is_some_and(|v| v < 0.0) {
+            frequency = frequency.negate();
+        }
+        match out
+            .iter_mut()
+            .find(|f| f.rate == rate && f.frequency == frequency)
+        {
+            Some(f) => {
+                f.degree = f.degree.max(degree);
+                f.terms.push(term);
+            }
+            None => out.push(Family {
+                rate,
+                frequency,
+                degree,
+                terms: vec![term],
+                resonance: 0,
+            }),
+        }
+    }
+    Ok(out)
+}
+
+/// The multiplicity of `rate + frequency*i` among the roots.
+fn multiplicity(roots: &[CharRoot], rate: &Expr, frequency: &Expr) -> u32 {
+    roots
+        .iter()
+        .find(|r| {
+            cas::normal(&r.re.minus(rate)).is_zero()
+                && cas::normal(&r.im.minus(frequency)).is_zero()
+        })
+        .map_or(0, |r| r.multiplicity)
+}
+
+/// A particular solution for one family, with the trial used.
+pub fn solve_family(
+    ode: &LinearOde,
+    roots: &[CharRoot],
+    family: &mut Family,
+) -> OdeResult<(Expr, Expr)> {
+    let t = Expr::sym(&ode.var);
+    family.resonance = multiplicity(roots, &family.rate, &family.frequency);
+    let growth = if family.rate.is_zero() {
+        Expr::int(1)
+    } else {
+        Expr::call(Func::Exp, vec![family.rate.times(&t)])
+    };
+    let trig = !family.frequency.is_zero();
+    let w = family.frequency.times(&t);
+    let mut unknowns: Vec<String> = Vec::new();
+    let mut parts = Vec::new();
+    for j in 0..=family.degree {
+        let power = Expr::pow(t.clone(), Expr::int(i64::from(j + family.resonance)));
+        let a = format!("odelab_A{j}");
+        let base = power.times(&growth);
+        if trig {
+            let b = format!("odelab_B{j}");
+            parts.push(
+                Expr::sym(&a)
+                    .times(&base)
+                    .times(&Expr::call(Func::Cos, vec![w.clone()])),
+            );
+            parts.push(
+                Expr::sym(&b)
+                    .times(&base)
+                    .times(&Expr::call(Func::Sin, vec![w.clone()])),
+            );
+            unknowns.push(a);
+            unknowns.push(b);
+        } else {
+            parts.push(Expr::sym(&a).times(&base));
+            unknowns.push(a);
+        }
+    }
+    let trial = Expr::add(parts);
+    let residual = cas::expand(&ode.apply(&trial).minus(&Expr::add(family.terms.clone())))?;
+    // Like terms in t must cancel: one equation per distinct t-dependence.
+    let collected = match residual.node() {
+        Node::Add(v) => v.clone(),
+        _ => vec![residual.clone()],
+    };
+    let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
+    for term in collected {
+        let factors = match term.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![term.clone()],
+        };
+        let (dep, free): (Vec<Expr>, Vec<Expr>) =
+            factors.into_iter().partition(|f| !f.free_of(&ode.var));
+        let key = Expr::mul(dep);
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some(g) => g.1.push(Expr::mul(free)),
+            None => groups.push((key, vec![Expr::mul(free)])),
+        }
+    }
+    let equations: Vec<Expr> = groups.into_iter().map(|(_, c)| Expr::add(c)).collect();
+    let names: Vec<&str> = unknowns.iter().map(String::as_str).collect();
+    let values = cas::solve_linear(&equations, &names).map_err(|e| match e {
+        cas::CasError::Singular(_) => OdeError::UnsupportedForcing {
+            term: Expr::add(family.terms.clone()),
+        },
+        other => OdeError::Cas(other),
+    })?;
+    let pairs: Vec<(&str, Expr)> = names.iter().copied().zip(values).collect();
+    Ok((trial.clone(), cas::substitute(&trial, &pairs)))
+}

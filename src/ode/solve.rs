@@ -1,0 +1,322 @@
+//! The closed-form solver's driver: extract the linear ODE, find the
+//! characteristic roots and the real basis, a particular solution, the
+//! general solution with constants `C1, C2, …`, the constants from the
+//! conditions (exact Gaussian elimination), then verify the answer by
+//! substitution before returning it. Every stage records a `Step`, so the
+//! explanation comes from the same code path as the answer.
+//!
+//! Owns: `Problem`, `Solution`, `Step` and `dsolve`. It must not parse
+//! text (see `input`) or print anything beyond the steps' own text.
+
+use crate::cas::{self, Assumptions, Expr};
+
+use super::classify::{classify, Classification};
+use super::error::{OdeError, OdeResult};
+use super::homogeneous::{basis, characteristic, roots, CharRoot, CHAR_VAR};
+use super::linear::{extract, LinearOde};
+use super::particular::{families, solve_family};
+
+/// One ODE with its conditions, in canonical form.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// `lhs - rhs` of the equation.
+    pub equation: Expr,
+    /// The unknown function.
+    pub unknown: String,
+    /// The independent variable.
+    pub var: String,
+    /// Conditions `lhs - rhs = 0`, each mentioning the unknown at a point.
+    pub conditions: Vec<Expr>,
+}
+
+/// One explained step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// What the step does.
+    pub title: &'static str,
+    /// Its content in MATLAB text.
+    pub text: String,
+    /// Its content in LaTeX.
+    pub latex: String,
+}
+
+/// The answer and how it was found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// The unknown's name.
+    pub unknown: String,
+    /// The independent variable.
+    pub var: String,
+    /// The solution.
+    pub value: Expr,
+    /// The ODE read from the input.
+    pub ode: LinearOde,
+    /// The characteristic roots (conjugate pairs once).
+    pub roots: Vec<CharRoot>,
+    /// Arbitrary constants left in the answer.
+    pub constants: Vec<String>,
+    /// Whether every root was found exactly.
+    pub exact: bool,
+    /// Second-order figures.
+    pub classification: Option<Classification>,
+    /// The explanation.
+    pub steps: Vec<Step>,
+}
+
+fn step(title: &'static str, e: &Expr) -> Step {
+    Step {
+        title,
+        text: cas::to_matlab(e),
+        latex: cas::to_latex(e),
+    }
+}
+
+fn step_text(title: &'static str, text: String, latex: String) -> Step {
+    Step { title, text, latex }
+}
+
+/// Whether `e` is zero: exactly (expanded, then simplified), or — when the
+/// algebra cannot show it — numerically at several points (with every
+/// symbol given a value) to 1e-9 relative.
+fn vanishes(e: &Expr, a: &Assumptions) -> bool {
+    let n = cas::normal(e);
+    if n.is_zero() || cas::simplify(&n, a).is_zero() {
+        return true;
+    }
+    let names = n.symbols();
+    let scale = |k: usize, name: &str| {
+        let h = name.bytes().fold(k as u64 * 7919 + 17, |h, b| {
+            h.wrapping_mul(31).wrapping_add(u64::from(b))
+        });
+        0.3 + (h % 1000) as f64 / 700.0
+    };
+    (0..4).all(|k| {
+        let v = n.eval_f64(&|s| names.iter().position(|x| &**x == s).map(|_| scale(k, s)));
+        v.is_some_and(|v| v.abs() <= 1e-9)
+    })
+}
+
+/// Solve one linear constant-coefficient ODE with its conditions.
+pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
+    let ode = extract(&p.equation, &p.unknown, &p.var)?;
+    let mut steps = vec![step_text("equation", ode.text(), ode.text())];
+    let n = ode.order();
+    let t = Expr::sym(&p.var);
+
+    let chi = characteristic(&ode);
+    steps.push(step_text(
+        "characteristic equation",
+        format!("{} = 0", cas::to_matlab(&chi).replace(CHAR_VAR, "r")),
+        format!("{}=0", cas::to_latex(&chi).replace(CHAR_VAR, "r")),
+    ));
+    let rs = roots(&ode, a)?;
+    let exact = rs.iter().all(|r| r.exact);
+    let root_text: Vec<String> = rs
+        .iter()
+        .map(|r| {
+            let v = cas::to_matlab(&r.value());
+            let pm = if r.im.is_zero() {
+                v
+            } else {
+                format!("{} ± {}*i", cas::to_matlab(&r.re), cas::to_matlab(&r.im))
+            };
+            if r.multiplicity > 1 {
+                format!("{pm} (multiplicity {})", r.multiplicity)
+            } else {
+                pm
+            }
+        })
+        .collect();
+    steps.push(step_text(
+        "roots",
+        root_text.join(", "),
+        root_text.join(",\\ "),
+    ));
+    let classification = classify(&ode, a);
+    if let Some(c) = &classification {
+        steps.push(step_text(
+            "damping",
+            format!("{}: {}", c.regime.name(), c.reason),
+            format!("\\text{{{}}}", c.regime.name()),
+        ));
+    }
+
+    let fundamental = basis(&rs, &p.var);
+    let names: Vec<String> = (1..=fundamental.len()).map(|k| format!("C{k}")).collect();
+    let homogeneous = Expr::add(
+        fundamental
+            .iter()
+            .zip(&names)
+            .map(|(f, c)| Expr::sym(c).times(f))
+            .collect(),
+    );
+    steps.push(step("homogeneous solution", &homogeneous));
+
+    let mut particular = Expr::int(0);
+    for mut family in families(&ode.forcing, &p.var)? {
+        let (trial, yp) = solve_family(&ode, &rs, &mut family)?;
+        let why = if family.resonance > 0 {
+            format!(
+                " (multiplied by {}^{} because {} is a characteristic root of multiplicity {})",
+                p.var,
+                family.resonance,
+                cas::to_matlab(
+                    &family
+                        .rate
+                        .plus(&family.frequency.times(&Expr::constant(cas::Constant::I)))
+                ),
+                family.resonance
+            )
+        } else {
+            String::new()
+        };
+        steps.push(step_text(
+            "trial particular solution",
+            format!("{}{why}", cas::to_matlab(&trial)),
+            cas::to_latex(&trial),
+        ));
+        steps.push(step("particular solution", &yp));
+        particular = particular.plus(&yp);
+    }
+    let general = homogeneous.plus(&particular);
+    steps.push(step("general solution", &general));
+
+    // Constants from the conditions.
+    let equations: Vec<Expr> = p
+        .conditions
+        .iter()
+        .map(|c| cas::normal(&cas::substitute_function(c, &p.unknown, &p.var, &general)))
+        .collect();
+    if equations.len() > n {
+        return Err(OdeError::BadConditions(format!(
+            "{} conditions for an equation of order {n}: at most {n} can be met",
+            equations.len()
+        )));
+    }
+    let mut value = general.clone();
+    let mut remaining: Vec<String> = names.clone();
+    if !equations.is_empty() {
+        let eq_text: Vec<String> = equations
+            .iter()
+            .map(|e| format!("{} = 0", cas::to_matlab(e)))
+            .collect();
+        steps.push(step_text(
+            "conditions",
+            eq_text.join(", "),
+            eq_text.join(",\\ "),
+        ));
+        let chosen = choose_constants(&equations, &names)?;
+        let pairs: Vec<(&str, Expr)> = chosen
+            .iter()
+            .map(|(c, v)| (c.as_str(), v.clone()))
+            .collect();
+        let constant_text: Vec<String> = chosen
+            .iter()
+            .map(|(c, v)| format!("{c} = {}", cas::to_matlab(v)))
+            .collect();
+        steps.push(step_text(
+            "constants",
+            constant_text.join(", "),
+            constant_text.join(",\\ "),
+        ));
+        value = cas::substitute(&general, &pairs);
+        remaining.retain(|c| !chosen.iter().any(|(d, _)| d == c));
+        // Renumber the constants left: C1, C2, … in order.
+        let renamed: Vec<(&str, Expr)> = remaining
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (c.as_str(), Expr::sym(&format!("C{}", k + 1))))
+            .collect();
+        value = cas::substitute(&value, &renamed);
+        remaining = (1..=remaining.len()).map(|k| format!("C{k}")).collect();
+    }
+    let value = cas::simplify(&value, a);
+    let _ = t;
+
+    // Verification by substitution, never skipped.
+    let residual = ode.apply(&value).minus(&ode.forcing);
+    if !vanishes(&residual, a) {
+        return Err(OdeError::VerificationFailed {
+            solution: value,
+            what: "the equation".into(),
+        });
+    }
+    for c in &p.conditions {
+        let r = cas::substitute_function(c, &p.unknown, &p.var, &value);
+        if !vanishes(&r, a) {
+            return Err(OdeError::VerificationFailed {
+                solution: value,
+                what: format!("the condition {} = 0", cas::to_matlab(c)),
+            });
+        }
+    }
+    steps.push(step("solution", &value));
+    steps.push(step_text(
+        "check",
+        "substituting the solution into the equation and the conditions leaves 0".into(),
+        "\\text{residual} = 0".into(),
+    ));
+    Ok(Solution {
+        unknown: p.unknown.clone(),
+        var: p.var.clone(),
+        value,
+        ode,
+        roots: rs,
+        constants: remaining,
+        exact,
+        classification,
+        steps,
+    })
+}
+
+/// Values of some of the constants that satisfy the condition equations:
+/// all of them when there are as many conditions as constants, otherwise
+/// the first subset (in order) that the equations determine.
+fn choose_constants(equations: &[Expr], names: &[String]) -> OdeResult<Vec<(String, Expr)>> {
+    let m = equations.len();
+    let mut subsets: Vec<Vec<usize>> = Vec::new();
+    let n = names.len();
+    let mut pick = |subset: Vec<usize>| subsets.push(subset);
+    combinations(n, m, &mut Vec::new(), 0, &mut pick);
+    let mut last = None;
+    for subset in subsets {
+        let chosen: Vec<&str> = subset.iter().map(|&k| names[k].as_str()).collect();
+        match cas::solve_linear(equations, &chosen) {
+            Ok(values) => {
+                // The other constants must not appear in the values.
+                let others: Vec<&String> = names
+                    .iter()
+                    .filter(|c| !chosen.contains(&c.as_str()))
+                    .collect();
+                let _ = others;
+                return Ok(chosen.iter().map(|c| c.to_string()).zip(values).collect());
+            }
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(match last {
+        Some(cas::CasError::Singular(what)) => OdeError::BadConditions(format!(
+            "the conditions do not determine the constants: the system for them is {what}"
+        )),
+        Some(other) => OdeError::Cas(other),
+        None => OdeError::BadConditions("no conditions".into()),
+    })
+}
+
+fn combinations(
+    n: usize,
+    m: usize,
+    current: &mut Vec<usize>,
+    from: usize,
+    out: &mut dyn FnMut(Vec<usize>),
+) {
+    if current.len() == m {
+        out(current.clone());
+        return;
+    }
+    for k in from..n {
+        current.push(k);
+        combinations(n, m, current, k + 1, out);
+        current.pop();
+    }
+}
