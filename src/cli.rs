@@ -49,6 +49,22 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+    /// Solve a linear constant-coefficient ODE in closed form.
+    Dsolve {
+        /// The equation (MATLAB's legacy syntax or primes), then conditions
+        /// (after `--` when one starts with a minus sign).
+        #[arg(required = true)]
+        args: Vec<String>,
+        /// The independent variable (default t).
+        #[arg(long)]
+        var: Option<String>,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// Print the explained steps first.
+        #[arg(long)]
+        steps: bool,
+    },
 }
 
 /// Entry point of the worker thread.
@@ -66,6 +82,22 @@ pub fn main() -> u8 {
     }
     match cli.command {
         Some(Command::Run { paths, out }) => run_paths(&paths, &out),
+        Some(Command::Dsolve {
+            args,
+            var,
+            json,
+            steps,
+        }) => match session::dsolve_command(&args, var.as_deref(), json, steps) {
+            Ok(text) => {
+                print!("{text}");
+                EXIT_OK
+            }
+            Err((out, err)) => {
+                print!("{out}");
+                eprint!("{err}");
+                EXIT_FAILED
+            }
+        },
         None => {
             if std::io::stdin().is_terminal() {
                 crate::repl::run()

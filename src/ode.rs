@@ -14,6 +14,7 @@ pub mod homogeneous;
 pub mod input;
 pub mod linear;
 pub mod particular;
+pub mod report;
 pub mod solve;
 
 pub use classify::{Classification, Regime};

@@ -107,3 +107,56 @@ pub fn eval_to_string(src: &str) -> (String, Option<String>) {
         ),
     }
 }
+
+/// `odelab dsolve ODE [COND...] [--var t] [--json] [--steps]`: the text
+/// for standard output, or the rendered error (with `--json`, an
+/// `{"error": ...}` object is the output too).
+pub fn dsolve_command(
+    args: &[String],
+    var: Option<&str>,
+    json: bool,
+    steps: bool,
+) -> Result<String, (String, String)> {
+    let mut all: Vec<String> = args.to_vec();
+    if let Some(v) = var {
+        all.push(v.to_string());
+    }
+    let fail = |message: String| {
+        let out = if json {
+            format!("{{\"error\":{}}}\n", diag::json_string(message.trim_end()))
+        } else {
+            String::new()
+        };
+        (out, message)
+    };
+    let parsed = crate::ode::input::from_strings(&all).map_err(|e| fail(e.render(&all)))?;
+    let ([unknown], [equation]) = (parsed.unknowns.as_slice(), parsed.equations.as_slice()) else {
+        return Err(fail(
+            "error: systems of equations are not solved in closed form yet; use ode45\n".into(),
+        ));
+    };
+    let problem = crate::ode::Problem {
+        equation: equation.clone(),
+        unknown: unknown.clone(),
+        var: parsed.var.clone(),
+        conditions: parsed.conditions.clone(),
+    };
+    let solution = crate::ode::dsolve(&problem, &crate::cas::Assumptions::new())
+        .map_err(|e| fail(format!("error: {e}\n")))?;
+    Ok(if json {
+        format!("{}\n", crate::ode::report::to_json(&solution))
+    } else {
+        let mut out = String::new();
+        if steps {
+            for s in &solution.steps {
+                out.push_str(&format!("{}: {}\n", s.title, s.text));
+            }
+        }
+        out.push_str(&format!(
+            "{} = {}\n",
+            solution.unknown,
+            crate::cas::to_matlab(&solution.value)
+        ));
+        out
+    })
+}

@@ -194,6 +194,24 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
     Ok(out)
 }
 
+impl crate::diag::Report for InputError {
+    fn message(&self) -> String {
+        self.message.clone()
+    }
+
+    fn span(&self) -> Option<Span> {
+        self.span
+    }
+}
+
+impl InputError {
+    /// The error rendered with a caret under the argument's text.
+    pub fn render(&self, args: &[String]) -> String {
+        let text = args.get(self.arg).map_or("", String::as_str);
+        crate::diag::render(self, text, &format!("argument {}", self.arg + 1))
+    }
+}
+
 fn lower_span(e: &LowerError) -> Option<Span> {
     match e {
         LowerError::Unsupported { span, .. }

@@ -50,17 +50,30 @@ impl LinearOde {
 
     /// The equation as MATLAB text, `diff(x(t), t, 2) + 16*x(t) == 0`.
     pub fn text(&self) -> String {
-        let lhs = Expr::add(
+        format!(
+            "{} == {}",
+            cas::to_matlab(&self.lhs()),
+            cas::to_matlab(&self.forcing)
+        )
+    }
+
+    /// The equation in LaTeX.
+    pub fn latex(&self) -> String {
+        format!(
+            "{}={}",
+            cas::to_latex(&self.lhs()),
+            cas::to_latex(&self.forcing)
+        )
+    }
+
+    /// `Σ a_k x^(k)` as an expression.
+    pub fn lhs(&self) -> Expr {
+        Expr::add(
             self.coeffs
                 .iter()
                 .enumerate()
                 .map(|(k, a)| a.times(&Expr::fun(&self.unknown, k as u32, Expr::sym(&self.var))))
                 .collect(),
-        );
-        format!(
-            "{} == {}",
-            cas::to_matlab(&lhs),
-            cas::to_matlab(&self.forcing)
         )
     }
 }

@@ -99,15 +99,15 @@ fn vanishes(e: &Expr, a: &Assumptions) -> bool {
 /// Solve one linear constant-coefficient ODE with its conditions.
 pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
     let ode = extract(&p.equation, &p.unknown, &p.var)?;
-    let mut steps = vec![step_text("equation", ode.text(), ode.text())];
+    let mut steps = vec![step_text("equation", ode.text(), ode.latex())];
     let n = ode.order();
     let t = Expr::sym(&p.var);
 
-    let chi = characteristic(&ode);
+    let chi = cas::substitute(&characteristic(&ode), &[(CHAR_VAR, Expr::sym("r"))]);
     steps.push(step_text(
         "characteristic equation",
-        format!("{} = 0", cas::to_matlab(&chi).replace(CHAR_VAR, "r")),
-        format!("{}=0", cas::to_latex(&chi).replace(CHAR_VAR, "r")),
+        format!("{} = 0", cas::to_matlab(&chi)),
+        format!("{}=0", cas::to_latex(&chi)),
     ));
     let rs = roots(&ode, a)?;
     let exact = rs.iter().all(|r| r.exact);
@@ -117,8 +117,17 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
             let v = cas::to_matlab(&r.value());
             let pm = if r.im.is_zero() {
                 v
+            } else if r.re.is_zero() {
+                format!(
+                    "±{}",
+                    cas::to_matlab(&r.im.times(&Expr::constant(cas::Constant::I)))
+                )
             } else {
-                format!("{} ± {}*i", cas::to_matlab(&r.re), cas::to_matlab(&r.im))
+                format!(
+                    "{} ± {}",
+                    cas::to_matlab(&r.re),
+                    cas::to_matlab(&r.im.times(&Expr::constant(cas::Constant::I)))
+                )
             };
             if r.multiplicity > 1 {
                 format!("{pm} (multiplicity {})", r.multiplicity)

@@ -20,21 +20,6 @@ pub const BUILTINS: &[Builtin] = &[
     pure("dsolve", 1, VARIADIC, "dsolve('D2x + 16*x = 0', 'x(0) = 0', 'Dx(0) = 6'): closed-form solution of a linear constant-coefficient ODE; also dsolve(eq, conds) with syms x(t), and 'Steps', true", dsolve),
 ];
 
-/// A caret under `span` of `text`, for messages about one argument.
-fn caret(text: &str, span: Option<crate::syntax::Span>) -> String {
-    match span {
-        Some(s) if (s.end as usize) <= text.len() && s.start < s.end => {
-            let pad = text[..s.start as usize].chars().count();
-            let width = text[s.start as usize..s.end as usize]
-                .chars()
-                .count()
-                .max(1);
-            format!("\n    {text}\n    {}{}", " ".repeat(pad), "^".repeat(width))
-        }
-        _ => String::new(),
-    }
-}
-
 fn dsolve(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     // Trailing options.
     let mut args: Vec<Value> = args.to_vec();
@@ -55,8 +40,11 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
             .map(|a| a.to_str("dsolve"))
             .collect::<EvalResult<_>>()?;
         input::from_strings(&texts).map_err(|e| {
-            let text = texts.get(e.arg).cloned().unwrap_or_default();
-            invalid(format!("dsolve: {}{}", e.message, caret(&text, e.span)))
+            let rendered = e.render(&texts);
+            invalid(format!(
+                "dsolve: {}",
+                rendered.trim_end().trim_start_matches("error: ")
+            ))
         })?
     } else {
         from_symbolic(&args)?
