@@ -10,9 +10,18 @@ use odelab::ode::{self, input};
 
 const CASES: &[(&str, &[&str])] = &[
     ("free", &["D2x+16*x=0", "Dx(0)=6", "x(0)=0"]),
-    ("underdamped", &["4*D2x + 8*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"]),
-    ("critical", &["4*D2x + 8*sqrt(3)*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"]),
-    ("overdamped", &["4*D2x + 20*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"]),
+    (
+        "underdamped",
+        &["4*D2x + 8*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+    ),
+    (
+        "critical",
+        &["4*D2x + 8*sqrt(3)*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+    ),
+    (
+        "overdamped",
+        &["4*D2x + 20*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+    ),
     ("negative_damping", &["D2x-4Dx+16x=0", "x(0)=0", "Dx(0)=6"]),
     ("resonance", &["D2y + y = cos(t)", "y(0)=0", "Dy(0)=0"]),
 ];

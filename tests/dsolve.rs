@@ -1,0 +1,207 @@
+//! `dsolve` end to end: the seeds' cases and textbook cases of each kind of
+//! characteristic root, forcing and condition. Every expected answer is
+//! derived by hand in the comment above it; the solver also verifies each
+//! answer by substitution before returning it, so a wrong expected value
+//! here would fail against a checked answer.
+
+use odelab::session::{dsolve_command, eval_to_string};
+
+fn solve(args: &[&str]) -> String {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    match dsolve_command(&args, None, false, false) {
+        Ok(text) => text,
+        Err((_, err)) => panic!("dsolve {args:?} failed: {err}"),
+    }
+}
+
+fn check(args: &[&str], expected: &str) {
+    assert_eq!(solve(args), format!("{expected}\n"), "dsolve {args:?}");
+}
+
+fn check_error(args: &[&str], message: &str) {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    match dsolve_command(&args, None, false, false) {
+        Ok(text) => panic!("dsolve {args:?} should fail, gave {text}"),
+        Err((_, err)) => assert!(err.contains(message), "error for {args:?} was {err:?}"),
+    }
+}
+
+#[test]
+fn the_seeds_free_vibration() {
+    // x'' + 16x = 0: x = C1 cos 4t + C2 sin 4t; x(0) = 0 → C1 = 0;
+    // x'(0) = 4 C2 = 6 → C2 = 3/2.
+    check(
+        &["D2x+16*x=0", "Dx(0)=6", "x(0)=0", "t"],
+        "x = 3/2*sin(4*t)",
+    );
+    // x(0) = -2, x'(0) = 0 → C1 = -2, C2 = 0.
+    check(&["D2x+16*x=0", "x(0)=-2", "Dx(0)=0"], "x = -2*cos(4*t)");
+    // No conditions: both constants remain.
+    check(&["D2x + 16*x = 0"], "x = C1*cos(4*t) + C2*sin(4*t)");
+    // Prime notation and juxtaposition.
+    check(
+        &["x'' + 16x = 0", "x(0) = 0", "x'(0) = 6"],
+        "x = 3/2*sin(4*t)",
+    );
+}
+
+#[test]
+fn the_seeds_three_damping_regimes() {
+    // 4x'' + 8x' + 12x = 36 from rest: r^2 + 2r + 3 = 0, r = -1 ± sqrt(2) i;
+    // x = 3 + e^-t (C1 cos √2t + C2 sin √2t); x(0) = 0 → C1 = -3;
+    // x'(0) = -C1 + √2 C2 = 0 → C2 = -3/√2 = -3√2/2.
+    check(
+        &["4*D2x + 8*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+        "x = -3*exp(-t)*cos(sqrt(2)*t) - 3/2*sqrt(2)*exp(-t)*sin(sqrt(2)*t) + 3",
+    );
+    // B = 8√3: r^2 + 2√3 r + 3 = (r + √3)^2; x = 3 + (C1 + C2 t) e^(-√3 t);
+    // C1 = -3, C2 - √3 C1 = 0 → C2 = -3√3.
+    check(
+        &["4*D2x + 8*sqrt(3)*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+        "x = -3*sqrt(3)*t*exp(-sqrt(3)*t) - 3*exp(-sqrt(3)*t) + 3",
+    );
+    // B = 20: r^2 + 5r + 3 = 0, r1,2 = (-5 ± √13)/2; C1 + C2 = -3 and
+    // r1 C1 + r2 C2 = 0 give C1 = -15√13/26 - 3/2, C2 = 15√13/26 - 3/2.
+    check(
+        &["4*D2x + 20*Dx + 12*x = 36", "x(0)=0", "Dx(0)=0"],
+        "x = exp(t*(sqrt(13)/2 - 5/2))*(-15/26*sqrt(13) - 3/2) + exp(t*(-sqrt(13)/2 - 5/2))*(15/26*sqrt(13) - 3/2) + 3",
+    );
+}
+
+#[test]
+fn the_seeds_wrong_answer_is_corrected() {
+    // The seed "solved" D2x - 4Dx + 16x = 0 as 3/2 sin 4t - 1/4 cos 4t + 1/4.
+    // r = 2 ± 2√3 i; x(0) = 0 → C1 = 0; x'(0) = 2√3 C2 = 6 → C2 = √3.
+    check(
+        &["D2x-4Dx+16x=0", "x(0)=0", "Dx(0)=6"],
+        "x = sqrt(3)*exp(2*t)*sin(2*sqrt(3)*t)",
+    );
+}
+
+#[test]
+fn roots_of_every_kind() {
+    // Distinct real: r = 1, -1 (printed in order of the roots).
+    check(&["D2y - y = 0"], "y = C1*exp(-t) + C2*exp(t)");
+    // Repeated: (r - 2)^2.
+    check(&["D2y - 4*Dy + 4*y = 0"], "y = exp(2*t)*(C2*t + C1)");
+    // A zero root: r(r + 2).
+    check(&["D2f + 2*Df = 0", "x"], "f = C1*exp(-2*x) + C2");
+    // Third order: r^3 - 1 = (r - 1)(r^2 + r + 1), r = -1/2 ± √3/2 i.
+    check(
+        &["D3y - y = 0"],
+        "y = C1*exp(-t/2)*cos(sqrt(3)*t/2) + C2*exp(-t/2)*sin(sqrt(3)*t/2) + C3*exp(t)",
+    );
+    // Repeated complex: (r^2 + 1)^2.
+    check(
+        &["D4y + 2*D2y + y = 0"],
+        "y = C3*t*cos(t) + C4*t*sin(t) + C1*cos(t) + C2*sin(t)",
+    );
+    // First order.
+    check(&["Dy + 3*y = 0", "y(0) = 2"], "y = 2*exp(-3*t)");
+}
+
+#[test]
+fn forcing_and_resonance() {
+    // y'' + y = cos t: i is a root, so the trial is t(A cos t + B sin t);
+    // A = 0, B = 1/2.
+    check(
+        &["D2y + y = cos(t)"],
+        "y = C1*cos(t) + C2*sin(t) + t*sin(t)/2",
+    );
+    // y' + 2y = e^(-2t): -2 is a root; y_p = t e^(-2t); y(0) = 1 → C1 = 1.
+    check(
+        &["Dy = -2*y + exp(-2*t)", "y(0) = 1"],
+        "y = exp(-2*t)*(t + 1)",
+    );
+    // y'' + 4y = t: y_p = t/4.
+    check(
+        &["D2y + 4*y = t", "y(0) = 0", "Dy(0) = 0"],
+        "y = t/4 - sin(2*t)/8",
+    );
+    // y'' - y = e^(2t): y_p = e^(2t)/3.
+    check(
+        &["D2y - y = exp(2*t)"],
+        "y = C1*exp(-t) + C2*exp(t) + exp(2*t)/3",
+    );
+    // y'' + 3y' + 2y = 4: y_p = 2.
+    check(
+        &["D2y + 3*Dy + 2*y = 4"],
+        "y = C1*exp(-2*t) + C2*exp(-t) + 2",
+    );
+    // x'' + 16x = sin(2t) from rest: x_p = sin(2t)/12;
+    // x'(0) = 4 C2 + 1/6 = 0 → C2 = -1/24.
+    check(
+        &["D2x + 16*x = sin(2*t)", "x(0) = 0", "Dx(0) = 0"],
+        "x = -sin(4*t)/24 + sin(2*t)/12",
+    );
+}
+
+#[test]
+fn conditions_at_other_points() {
+    // y'' + y = 0, y(0) = 1, y'(pi/2) = 1: y = cos t + C2 sin t,
+    // y'(pi/2) = -1 → ... -sin(pi/2) + C2 cos(pi/2) = -1 ≠ 1: inconsistent.
+    check_error(
+        &["D2y + y = 0", "y(0) = 1", "Dy(pi/2) = 1"],
+        "do not determine",
+    );
+    // A boundary-value problem: y(0) = 0, y(pi/2) = 2 → C2 = 2.
+    check(&["D2y + y = 0", "y(0) = 0", "y(pi/2) = 2"], "y = 2*sin(t)");
+    // One condition of two: the other constant remains, renumbered C1.
+    check(&["D2y + y = 0", "y(0) = 0"], "y = C1*sin(t)");
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    check_error(&["D2x + x*Dx = 0"], "not linear in x");
+    check_error(&["Dx = sin(x)"], "not linear in x");
+    check_error(&["D2x + t*Dx = 0"], "not constant-coefficient");
+    check_error(&["D2x + x = tan(t)"], "no closed form for the forcing term");
+    check_error(&["x + 1 = 0"], "no derivative");
+    check_error(&["D2x + 16*x = (t"], "expected `)`");
+    check_error(
+        &["D2x + 16*x = 0", "x(0) = 1", "Dx(0) = 0", "D2x(0) = 5"],
+        "at most 2",
+    );
+}
+
+#[test]
+fn json_follows_the_contract() {
+    let args: Vec<String> = ["D2x+16*x=0", "Dx(0)=6", "x(0)=0"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let json = dsolve_command(&args, None, true, false).expect("solves");
+    assert!(
+        json.starts_with("{\"solutions\":{\"x\":\"3/2*sin(4*t)\"}"),
+        "{json}"
+    );
+    assert!(json.contains("\"regime\":\"undamped\""), "{json}");
+    assert!(json.contains("\"omega_n\":\"4\""), "{json}");
+    assert!(json.contains("\"exact\":true"), "{json}");
+    let args: Vec<String> = vec!["D2x + 4*Dx + 4*x = 0".into()];
+    let json = dsolve_command(&args, None, true, false).expect("solves");
+    assert!(json.contains("\"regime\":\"critically damped\""), "{json}");
+    assert!(json.contains("\"constants\":[\"C1\",\"C2\"]"), "{json}");
+}
+
+#[test]
+fn in_the_language() {
+    let run = |src: &str| {
+        let (out, err) = eval_to_string(src);
+        assert_eq!(err, None, "{src}");
+        out
+    };
+    assert_eq!(
+        run("x = dsolve('D2x+16*x=0','Dx(0)=6','x(0)=0','t')"),
+        "x = 3/2*sin(4*t)\n"
+    );
+    assert_eq!(
+        run("syms x(t)\nDx = diff(x,t);\nsol = dsolve(diff(x,t,2) + 16*x == 0, [x(0) == 0, Dx(0) == 6])"),
+        "sol = 3/2*sin(4*t)\n"
+    );
+    // The answer is a symbolic value: it can be checked by substitution.
+    assert_eq!(
+        run("syms t\nx = dsolve('D2x+16*x=0','Dx(0)=6','x(0)=0');\nsimplify(diff(x, t, 2) + 16*x)"),
+        "ans = 0\n"
+    );
+}
