@@ -38,7 +38,7 @@ pub enum OdeError {
     #[error("{0}")]
     BadConditions(String),
     /// `m*D2x + c*Dx + k*x = 0` with no values: the regime is unknown.
-    #[error("the form of the solution depends on the sign of {}: give values or assumptions (assume(...))", to_matlab(.expr))]
+    #[error("the form of the solution depends on the sign of {} (oscillating if < 0, critically damped if = 0, overdamped if > 0): give values or assumptions (assume(...))", to_matlab(.expr))]
     UndecidedSign {
         /// The expression whose sign decides.
         expr: Expr,

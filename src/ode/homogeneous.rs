@@ -57,6 +57,15 @@ pub fn roots(ode: &LinearOde, a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
     for r in found {
         let (re, im) = cas::solve::re_im(&r.value);
         let (re, im) = (cas::simplify(&re, a), cas::simplify(&im, a));
+        // cos(|w| t), sin(|w| t) span what cos(w t), sin(w t) do.
+        let im = match im.node() {
+            crate::cas::Node::Call(Func::Abs, u)
+                if u.len() == 1 && a.decide_sign(&u[0]) != Sign::Unknown =>
+            {
+                u[0].clone()
+            }
+            _ => im,
+        };
         let sign = a.decide_sign(&im);
         match sign {
             Sign::Zero => out.push(CharRoot {

@@ -66,12 +66,18 @@ pub fn to_json(s: &Solution) -> String {
         })
         .collect();
     let constants: Vec<String> = s.constants.iter().map(|c| json_string(c)).collect();
+    let valid: Vec<String> = s
+        .valid_when_nonzero
+        .iter()
+        .map(|e| json_string(&format!("{} ~= 0", to_matlab(e))))
+        .collect();
     format!(
-        "{{\"solutions\":{{{u}:{}}},\"latex\":{{{u}:{}}},\"classification\":{{{classification}}},\"exact\":{},\"constants\":[{}],\"steps\":[{}]}}",
+        "{{\"solutions\":{{{u}:{}}},\"latex\":{{{u}:{}}},\"classification\":{{{classification}}},\"exact\":{},\"constants\":[{}],\"valid_when\":[{}],\"steps\":[{}]}}",
         text(&s.value),
         json_string(&to_latex(&s.value)),
         s.exact,
         constants.join(","),
+        valid.join(","),
         steps.join(",")
     )
 }

@@ -59,6 +59,9 @@ pub struct Solution {
     pub exact: bool,
     /// Second-order figures.
     pub classification: Option<Classification>,
+    /// Expressions that must not vanish for the answer to hold (the
+    /// non-resonance condition of a symbolic forcing frequency).
+    pub valid_when_nonzero: Vec<Expr>,
     /// The explanation.
     pub steps: Vec<Step>,
 }
@@ -98,6 +101,45 @@ fn vanishes(e: &Expr, a: &Assumptions) -> bool {
 
 /// Solve one linear constant-coefficient ODE with its conditions.
 pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
+    match solve_under(p, a) {
+        // Parameters of unknown sign: physical ones (masses, stiffnesses,
+        // frequencies) are positive; try that, and say so.
+        Err(OdeError::UndecidedSign { expr }) => {
+            let mut positive = a.clone();
+            let mut named = Vec::new();
+            for s in p.equation.symbols() {
+                if &*s != p.var && a.get(&s) == cas::Facts::default() {
+                    positive.set(
+                        &s,
+                        cas::Facts {
+                            positive: true,
+                            nonnegative: true,
+                            real: true,
+                            integer: false,
+                        },
+                    );
+                    named.push(s.to_string());
+                }
+            }
+            if named.is_empty() {
+                return Err(OdeError::UndecidedSign { expr });
+            }
+            let mut solution = solve_under(p, &positive)?;
+            let text = format!(
+                "{} > 0 (physical parameters; use assume(...) to say otherwise)",
+                named.join(", ")
+            );
+            solution.steps.insert(
+                1,
+                step_text("assumption", text.clone(), format!("\\text{{{text}}}")),
+            );
+            Ok(solution)
+        }
+        other => other,
+    }
+}
+
+fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
     let ode = extract(&p.equation, &p.unknown, &p.var)?;
     let mut steps = vec![step_text("equation", ode.text(), ode.latex())];
     let n = ode.order();
@@ -162,6 +204,7 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
     steps.push(step("homogeneous solution", &homogeneous));
 
     let mut particular = Expr::int(0);
+    let mut valid_when_nonzero: Vec<Expr> = Vec::new();
     for mut family in families(&ode.forcing, &p.var)? {
         let (trial, yp) = solve_family(&ode, &rs, &mut family)?;
         let why = if family.resonance > 0 {
@@ -179,12 +222,40 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
         } else {
             String::new()
         };
+        // The unknown coefficients by the names a textbook gives them.
+        let shown: Vec<(String, Expr)> = trial
+            .symbols()
+            .iter()
+            .filter_map(|s| {
+                s.strip_prefix("odelab_")
+                    .map(|n| (s.to_string(), Expr::sym(n)))
+            })
+            .collect();
+        let pairs: Vec<(&str, Expr)> = shown.iter().map(|(n, e)| (n.as_str(), e.clone())).collect();
+        let trial = cas::substitute(&trial, &pairs);
         steps.push(step_text(
             "trial particular solution",
             format!("{}{why}", cas::to_matlab(&trial)),
             cas::to_latex(&trial),
         ));
         steps.push(step("particular solution", &yp));
+        // A denominator with parameters in it: the answer holds only where
+        // it does not vanish (away from resonance).
+        let (_, d) = cas::numer_denom(&yp);
+        for f in match d.node() {
+            cas::Node::Mul(fs) => fs.clone(),
+            _ => vec![d.clone()],
+        } {
+            let (base, _) = f.split_power();
+            if !base.is_constant() && !valid_when_nonzero.contains(&base) {
+                steps.push(step_text(
+                    "valid when",
+                    format!("{} ≠ 0", cas::to_matlab(&base)),
+                    format!("{}\\neq 0", cas::to_latex(&base)),
+                ));
+                valid_when_nonzero.push(base);
+            }
+        }
         particular = particular.plus(&yp);
     }
     let general = homogeneous.plus(&particular);
@@ -274,6 +345,7 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
         constants: remaining,
         exact,
         classification,
+        valid_when_nonzero,
         steps,
     })
 }
