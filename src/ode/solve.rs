@@ -108,7 +108,7 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
             let mut positive = a.clone();
             let mut named = Vec::new();
             for s in p.equation.symbols() {
-                if &*s != p.var && a.get(&s) == cas::Facts::default() {
+                if *s != *p.var && a.get(&s) == cas::Facts::default() {
                     positive.set(
                         &s,
                         cas::Facts {
