@@ -28,6 +28,7 @@ pub mod simplify;
 pub mod solve;
 pub mod subs;
 pub mod taylor;
+pub mod trig;
 
 pub use assume::{Assumptions, Facts, Sign};
 pub use check::check;
@@ -47,3 +48,4 @@ pub use simplify::{normal, simplify, simplify_traced, Step, Trace};
 pub use solve::{solve_linear, solve_polynomial, Root};
 pub use subs::{substitute, substitute_function};
 pub use taylor::taylor;
+pub use trig::linearize_trig;

@@ -264,3 +264,16 @@ fn refusals_are_errors() {
     ));
     assert!(cas::check(&e("2^100")).is_ok());
 }
+
+#[test]
+fn parity_gives_one_form() {
+    check(|v| v.clone(), "cos(-t)", "cos(t)");
+    check(|v| v.clone(), "sin(-2*t)", "-sin(2*t)");
+    check(|v| v.clone(), "sin(a - b) + sin(b - a)", "0");
+    check(|v| v.clone(), "abs(-x)", "abs(x)");
+    check(
+        |v| cas::linearize_trig(v).expect("small"),
+        "sin(t)*cos(t)",
+        "sin(2*t)/2",
+    );
+}

@@ -137,6 +137,25 @@ fn forcing_and_resonance() {
 }
 
 #[test]
+fn products_of_sines_and_cosines_are_linearised() {
+    // sin^2 t = 1/2 - cos(2t)/2: y_p = 1/2 + cos(2t)/6 (A(1 - 4) = -1/2).
+    check(
+        &["D2y + y = sin(t)^2"],
+        "y = C1*cos(t) + C2*sin(t) + cos(2*t)/6 + 1/2",
+    );
+    // cos^3 t = (3 cos t + cos 3t)/4: 3/8 t sin t (resonant) - cos(3t)/32.
+    check(
+        &["D2y + y = cos(t)^3"],
+        "y = C1*cos(t) + C2*sin(t) + 3/8*t*sin(t) - cos(3*t)/32",
+    );
+    // sin 2t sin t = (cos t - cos 3t)/2: cos(t)/16 and, resonant, -t sin(3t)/12.
+    check(
+        &["D2y + 9*y = sin(2*t)*sin(t)"],
+        "y = C1*cos(3*t) + C2*sin(3*t) - t*sin(3*t)/12 + cos(t)/16",
+    );
+}
+
+#[test]
 fn conditions_at_other_points() {
     // y'' + y = 0, y(0) = 1, y'(pi/2) = 1: y = cos t + C2 sin t,
     // y'(pi/2) = -1 → ... -sin(pi/2) + C2 cos(pi/2) = -1 ≠ 1: inconsistent.

@@ -535,8 +535,44 @@ impl Expr {
             if let Some(v) = exact_value(f, x) {
                 return v;
             }
+            // Parity: an argument that leads with a minus sign comes out
+            // (cos(-t) = cos(t), sin(-t) = -sin(t)), so each pair has one form.
+            if x.leads_negative() {
+                let even = matches!(f, Func::Cos | Func::Cosh | Func::Abs);
+                let odd = matches!(
+                    f,
+                    Func::Sin
+                        | Func::Tan
+                        | Func::Sinh
+                        | Func::Tanh
+                        | Func::Asin
+                        | Func::Atan
+                        | Func::Sign
+                );
+                if even || odd {
+                    let inner = Expr::call(f, vec![x.negate()]);
+                    return if even { inner } else { inner.negate() };
+                }
+            }
         }
         Expr::make(Node::Call(f, args))
+    }
+
+    /// Whether the expression reads with a leading minus: a negative
+    /// number, a product with a negative coefficient, or a sum whose lead
+    /// term (by the coefficient-free order, which negation keeps) is one.
+    pub fn leads_negative(&self) -> bool {
+        match self.node() {
+            Node::Num(n) => n.is_negative(),
+            Node::Mul(_) => self.split_coefficient().0.is_negative(),
+            Node::Add(terms) => terms
+                .iter()
+                .filter(|t| t.as_number().is_none())
+                .map(Expr::split_coefficient)
+                .min_by(|a, b| a.1.cmp_canonical(&b.1))
+                .is_some_and(|(c, _)| c.is_negative()),
+            _ => false,
+        }
     }
 
     /// The total order of canonical forms: numbers, constants, symbols,

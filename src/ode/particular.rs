@@ -74,7 +74,7 @@ fn shape_of(term: &Expr, t: &str) -> OdeResult<(Expr, Expr, u32)> {
 
 /// The forcing's terms grouped into families.
 pub fn families(forcing: &Expr, t: &str) -> OdeResult<Vec<Family>> {
-    let expanded = cas::expand(forcing)?;
+    let expanded = cas::linearize_trig(forcing)?;
     let terms = match expanded.node() {
         Node::Add(v) => v.clone(),
         _ if expanded.is_zero() => Vec::new(),
