@@ -95,6 +95,10 @@ pub fn simplify(e: &Expr, a: &Assumptions) -> Expr {
 
 /// `simplify`, reporting each rule applied.
 pub fn simplify_traced(e: &Expr, a: &Assumptions, trace: &mut dyn Trace) -> Expr {
+    // Numbers, symbols and constants are as simple as they get.
+    if e.children().is_empty() {
+        return e.clone();
+    }
     let base = apply_rules(e, a, trace);
     let mut best = base.clone();
     let mut best_len = to_matlab(&best).len();

@@ -40,7 +40,11 @@ pub struct Root {
 /// real part, then imaginary part).
 pub fn solve_polynomial(e: &Expr, x: &str) -> CasResult<Vec<Root>> {
     let c = coefficients(e, x)?;
-    let mut roots = if let Some(p) = RatPoly::from_exprs(&c) {
+    let mut roots = if c.len() <= 3 {
+        // Degree 1 and 2: the formula directly (it finds rational roots
+        // too, through exact square roots).
+        expr_poly_roots(&c, e, x)?
+    } else if let Some(p) = RatPoly::from_exprs(&c) {
         rational_poly_roots(&p)
     } else {
         expr_poly_roots(&c, e, x)?
