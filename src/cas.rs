@@ -45,7 +45,7 @@ pub use pretty::to_pretty;
 pub use print::to_matlab;
 pub use rational::{cancel, numer_denom};
 pub use simplify::{normal, simplify, simplify_traced, Step, Trace};
-pub use solve::{solve_linear, solve_polynomial, Root};
+pub use solve::{solve_linear, solve_linear_free, solve_polynomial, LinearSolution, Root};
 pub use subs::{substitute, substitute_function};
 pub use taylor::taylor;
 pub use trig::linearize_trig;

@@ -16,7 +16,9 @@ pub mod linear;
 pub mod particular;
 pub mod report;
 pub mod solve;
+pub mod system;
 
 pub use classify::{Classification, Regime};
 pub use error::{OdeError, OdeResult};
 pub use solve::{dsolve, Problem, Solution, Step};
+pub use system::{dsolve_system, SystemProblem, SystemSolution};

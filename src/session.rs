@@ -131,9 +131,30 @@ pub fn dsolve_command(
     };
     let parsed = crate::ode::input::from_strings(&all).map_err(|e| fail(e.render(&all)))?;
     let ([unknown], [equation]) = (parsed.unknowns.as_slice(), parsed.equations.as_slice()) else {
-        return Err(fail(
-            "error: systems of equations are not solved in closed form yet; use ode45\n".into(),
-        ));
+        let problem = crate::ode::SystemProblem {
+            equations: parsed.equations.clone(),
+            unknowns: parsed.unknowns.clone(),
+            var: parsed.var.clone(),
+            conditions: parsed.conditions.clone(),
+        };
+        let solution = crate::ode::dsolve_system(&problem, &crate::cas::Assumptions::new())
+            .map_err(|e| fail(format!("error: {e}\n")))?;
+        if json {
+            return Ok(format!(
+                "{}\n",
+                crate::ode::report::system_to_json(&solution)
+            ));
+        }
+        let mut out = String::new();
+        if steps {
+            for s in &solution.steps {
+                out.push_str(&format!("{}: {}\n", s.title, s.text));
+            }
+        }
+        for (name, value) in &solution.values {
+            out.push_str(&format!("{name} = {}\n", crate::cas::to_matlab(value)));
+        }
+        return Ok(out);
     };
     let problem = crate::ode::Problem {
         equation: equation.clone(),

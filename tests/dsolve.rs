@@ -170,6 +170,45 @@ fn conditions_at_other_points() {
 }
 
 #[test]
+fn systems() {
+    // x' = y, y' = -x: x'' = -x; x(0) = 1, y(0) = x'(0) = 0 → x = cos t, y = -sin t.
+    check(
+        &["Dx=y", "Dy=-x", "x(0)=1", "y(0)=0"],
+        "x = cos(t)\ny = -sin(t)",
+    );
+    // Eigenvalues 3 and -1 of [1 1; 4 1]: x = (e^3t + e^-t)/2, y = e^3t - e^-t.
+    check(
+        &["Dx = x + y", "Dy = 4*x + y", "x(0)=1", "y(0)=0"],
+        "x = exp(-t)/2 + exp(3*t)/2\ny = -exp(-t) + exp(3*t)",
+    );
+    // A forced system: x = t, y = -1 is a particular solution.
+    check(
+        &["Dx = y + 1", "Dy = -x + t"],
+        "x = C1*sin(t) - C2*cos(t) + t\ny = C1*cos(t) + C2*sin(t)",
+    );
+    // Two equal masses between three equal springs (k/m = 1): modes at
+    // w = 1 (in phase) and w = sqrt(3) (opposed); x(0) = 1, y(0) = 0 from
+    // rest excites both equally.
+    check(
+        &[
+            "D2x = -2*x + y",
+            "D2y = x - 2*y",
+            "x(0)=1",
+            "y(0)=0",
+            "Dx(0)=0",
+            "Dy(0)=0",
+        ],
+        "x = cos(t)/2 + cos(sqrt(3)*t)/2\ny = -cos(sqrt(3)*t)/2 + cos(t)/2",
+    );
+    // Three unknowns, one decoupled: z' = 1.
+    check(
+        &["Dx = y", "Dy = -x", "Dz = 1"],
+        "x = C1*sin(t) - C2*cos(t)\ny = C1*cos(t) + C2*sin(t)\nz = C3 + t",
+    );
+    check_error(&["Dx + Dy = 0", "Dx + Dy = 1"], "determinant is constant");
+}
+
+#[test]
 fn bad_input_is_a_clear_error() {
     check_error(&["D2x + x*Dx = 0"], "not linear in x");
     check_error(&["Dx = sin(x)"], "not linear in x");
@@ -213,6 +252,14 @@ fn in_the_language() {
     assert_eq!(
         run("x = dsolve('D2x+16*x=0','Dx(0)=6','x(0)=0','t')"),
         "x = 3/2*sin(4*t)\n"
+    );
+    assert_eq!(
+        run("[x, y] = dsolve('Dx=y', 'Dy=-x', 'x(0)=1', 'y(0)=0')"),
+        "x = cos(t)\ny = -sin(t)\n"
+    );
+    assert_eq!(
+        run("S = dsolve('Dx=y', 'Dy=-x', 'x(0)=1', 'y(0)=0');\nS.y"),
+        "ans = -sin(t)\n"
     );
     assert_eq!(
         run("syms x(t)\nDx = diff(x,t);\nsol = dsolve(diff(x,t,2) + 16*x == 0, [x(0) == 0, Dx(0) == 6])"),

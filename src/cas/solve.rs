@@ -314,8 +314,32 @@ pub fn aberth(c: &[f64]) -> Vec<Complex64> {
     z
 }
 
-/// The solution of the linear equations `eqs[k] = 0` in `unknowns`.
+/// The solution of the linear equations `eqs[k] = 0` in `unknowns`
+/// (an error when there is none, or more than one).
 pub fn solve_linear(eqs: &[Expr], unknowns: &[&str]) -> CasResult<Vec<Expr>> {
+    let solved = solve_linear_free(eqs, unknowns)?;
+    if !solved.free.is_empty() {
+        return Err(CasError::Singular(
+            "underdetermined (infinitely many solutions)",
+        ));
+    }
+    Ok(solved.values)
+}
+
+/// Every solution of a linear system: the unknowns left free keep their
+/// own symbols, and the others are given in terms of them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearSolution {
+    /// One value per unknown.
+    pub values: Vec<Expr>,
+    /// Which unknowns are free (indices, in order).
+    pub free: Vec<usize>,
+}
+
+/// The general solution of the linear equations `eqs[k] = 0` (Gauss–Jordan
+/// elimination with exact pivots); an error only when they are
+/// inconsistent.
+pub fn solve_linear_free(eqs: &[Expr], unknowns: &[&str]) -> CasResult<LinearSolution> {
     let n = unknowns.len();
     let zeros: Vec<(&str, Expr)> = unknowns.iter().map(|u| (*u, Expr::int(0))).collect();
     let mut rows: Vec<Vec<Expr>> = Vec::with_capacity(eqs.len());
@@ -336,7 +360,7 @@ pub fn solve_linear(eqs: &[Expr], unknowns: &[&str]) -> CasResult<Vec<Expr>> {
         row.push(normal(&super::subs::substitute(&eq, &zeros).negate()));
         rows.push(row);
     }
-    // Forward elimination with the simplest non-zero pivot.
+    // Gauss–Jordan elimination with the simplest non-zero pivot.
     let mut pivot_cols = Vec::new();
     let mut r = 0;
     for col in 0..n {
@@ -368,10 +392,14 @@ pub fn solve_linear(eqs: &[Expr], unknowns: &[&str]) -> CasResult<Vec<Expr>> {
     if rows[r..].iter().any(|row| !row[n].is_zero()) {
         return Err(CasError::Singular("inconsistent (no solution)"));
     }
-    if pivot_cols.len() < n {
-        return Err(CasError::Singular(
-            "underdetermined (infinitely many solutions)",
-        ));
+    let free: Vec<usize> = (0..n).filter(|c| !pivot_cols.contains(c)).collect();
+    let mut values: Vec<Expr> = unknowns.iter().map(|u| Expr::sym(u)).collect();
+    for (k, &col) in pivot_cols.iter().enumerate() {
+        let mut v = rows[k][n].clone();
+        for &j in &free {
+            v = v.minus(&rows[k][j].times(&Expr::sym(unknowns[j])));
+        }
+        values[col] = normal(&v);
     }
-    Ok((0..n).map(|k| rows[k][n].clone()).collect())
+    Ok(LinearSolution { values, free })
 }

@@ -46,11 +46,18 @@ pub fn characteristic(ode: &LinearOde) -> Expr {
 /// The roots of the characteristic polynomial (each conjugate pair once,
 /// with positive imaginary part), real roots first by value.
 pub fn roots(ode: &LinearOde, a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
-    let p = characteristic(ode);
+    roots_of(&ode.coeffs, a)
+}
+
+/// The roots of `Σ c[k] r^k` (each conjugate pair once, with positive
+/// imaginary part).
+pub fn roots_of(coeffs: &[Expr], a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
+    let r = Expr::sym(CHAR_VAR);
+    let p = cas::poly::from_coefficients(coeffs, &r);
     // The quadratic case with symbolic coefficients decides its
     // discriminant's sign from the assumptions.
-    if ode.order() == 2 && ode.coeffs.iter().any(|c| !c.is_constant()) {
-        return symbolic_quadratic(&ode.coeffs, a);
+    if coeffs.len() == 3 && coeffs.iter().any(|c| !c.is_constant()) {
+        return symbolic_quadratic(coeffs, a);
     }
     let found = cas::solve_polynomial(&p, CHAR_VAR)?;
     let mut out = Vec::new();

@@ -94,64 +94,8 @@ pub fn unknowns_in(e: &Expr, out: &mut Vec<String>) {
 
 /// Read `lhs - rhs = 0` as a linear constant-coefficient ODE in `unknown`.
 pub fn extract(residual: &Expr, unknown: &str, var: &str) -> OdeResult<LinearOde> {
-    let expanded = cas::expand(residual)?;
-    let terms = match expanded.node() {
-        Node::Add(t) => t.clone(),
-        _ => vec![expanded.clone()],
-    };
-    let mut coeffs: Vec<Vec<Expr>> = Vec::new();
-    let mut forcing = Vec::new();
-    let not_linear = |t: &Expr| OdeError::NotLinear {
-        unknown: unknown.to_string(),
-        term: t.clone(),
-    };
-    for t in &terms {
-        let factors = match t.node() {
-            Node::Mul(f) => f.clone(),
-            _ => vec![t.clone()],
-        };
-        let mut derivative: Option<u32> = None;
-        let mut rest = Vec::new();
-        for f in &factors {
-            match f.node() {
-                Node::Fun(name, k, arg) if &**name == unknown => {
-                    if derivative.is_some() {
-                        return Err(not_linear(t));
-                    }
-                    if arg.as_symbol() != Some(var) {
-                        return Err(OdeError::NotAnOde(format!(
-                            "the equation mentions {} — a value at a point belongs in a condition",
-                            cas::to_matlab(f)
-                        )));
-                    }
-                    derivative = Some(*k);
-                }
-                _ if !f.free_of(unknown) => return Err(not_linear(t)),
-                _ => rest.push(f.clone()),
-            }
-        }
-        let c = Expr::mul(rest);
-        match derivative {
-            None => forcing.push(c.negate()),
-            Some(k) => {
-                if !c.free_of(var) {
-                    return Err(OdeError::VariableCoefficient {
-                        var: var.to_string(),
-                        term: t.clone(),
-                    });
-                }
-                let k = k as usize;
-                if coeffs.len() <= k {
-                    coeffs.resize(k + 1, Vec::new());
-                }
-                coeffs[k].push(c);
-            }
-        }
-    }
-    let mut coeffs: Vec<Expr> = coeffs
-        .into_iter()
-        .map(|c| cas::normal(&Expr::add(c)))
-        .collect();
+    let (mut per_unknown, forcing) = extract_many(residual, &[unknown.to_string()], var)?;
+    let mut coeffs = per_unknown.pop().unwrap_or_default();
     while coeffs.last().is_some_and(Expr::is_zero) {
         coeffs.pop();
     }
@@ -164,6 +108,76 @@ pub fn extract(residual: &Expr, unknown: &str, var: &str) -> OdeResult<LinearOde
         unknown: unknown.to_string(),
         var: var.to_string(),
         coeffs,
-        forcing: cas::normal(&Expr::add(forcing)),
+        forcing,
     })
+}
+
+/// Read `lhs - rhs = 0` as `Σ_i Σ_k a_ik x_i^(k) = f`: the coefficients
+/// `a_ik` for each unknown (lowest order first) and the forcing `f`.
+pub fn extract_many(
+    residual: &Expr,
+    unknowns: &[String],
+    var: &str,
+) -> OdeResult<(Vec<Vec<Expr>>, Expr)> {
+    let expanded = cas::expand(residual)?;
+    let terms = match expanded.node() {
+        Node::Add(t) => t.clone(),
+        _ => vec![expanded.clone()],
+    };
+    let mut coeffs: Vec<Vec<Vec<Expr>>> = vec![Vec::new(); unknowns.len()];
+    let mut forcing = Vec::new();
+    let involves = |f: &Expr| unknowns.iter().any(|u| !f.free_of(u));
+    for t in &terms {
+        let not_linear = || OdeError::NotLinear {
+            unknown: unknowns.join(", "),
+            term: t.clone(),
+        };
+        let factors = match t.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![t.clone()],
+        };
+        let mut derivative: Option<(usize, u32)> = None;
+        let mut rest = Vec::new();
+        for f in &factors {
+            match f.node() {
+                Node::Fun(name, k, arg) if unknowns.iter().any(|u| u == &**name) => {
+                    if derivative.is_some() {
+                        return Err(not_linear());
+                    }
+                    if arg.as_symbol() != Some(var) {
+                        return Err(OdeError::NotAnOde(format!(
+                            "the equation mentions {} — a value at a point belongs in a condition",
+                            cas::to_matlab(f)
+                        )));
+                    }
+                    let i = unknowns.iter().position(|u| u == &**name).unwrap_or(0);
+                    derivative = Some((i, *k));
+                }
+                _ if involves(f) => return Err(not_linear()),
+                _ => rest.push(f.clone()),
+            }
+        }
+        let c = Expr::mul(rest);
+        match derivative {
+            None => forcing.push(c.negate()),
+            Some((i, k)) => {
+                if !c.free_of(var) {
+                    return Err(OdeError::VariableCoefficient {
+                        var: var.to_string(),
+                        term: t.clone(),
+                    });
+                }
+                let k = k as usize;
+                if coeffs[i].len() <= k {
+                    coeffs[i].resize(k + 1, Vec::new());
+                }
+                coeffs[i][k].push(c);
+            }
+        }
+    }
+    let per_unknown = coeffs
+        .into_iter()
+        .map(|c| c.into_iter().map(|c| cas::normal(&Expr::add(c))).collect())
+        .collect();
+    Ok((per_unknown, cas::normal(&Expr::add(forcing))))
 }

@@ -8,7 +8,8 @@ use crate::cas::{to_latex, to_matlab, Expr};
 use crate::diag::json_string;
 
 use super::homogeneous::characteristic;
-use super::solve::Solution;
+use super::solve::{Solution, Step};
+use super::system::SystemSolution;
 
 fn text(e: &Expr) -> String {
     json_string(&to_matlab(e))
@@ -53,18 +54,7 @@ pub fn to_json(s: &Solution) -> String {
             json_string(&c.reason)
         ));
     }
-    let steps: Vec<String> = s
-        .steps
-        .iter()
-        .map(|st| {
-            format!(
-                "{{\"title\":{},\"text\":{},\"latex\":{}}}",
-                json_string(st.title),
-                json_string(&st.text),
-                json_string(&st.latex)
-            )
-        })
-        .collect();
+    let steps = steps_json(&s.steps);
     let constants: Vec<String> = s.constants.iter().map(|c| json_string(c)).collect();
     let valid: Vec<String> = s
         .valid_when_nonzero
@@ -78,6 +68,44 @@ pub fn to_json(s: &Solution) -> String {
         s.exact,
         constants.join(","),
         valid.join(","),
-        steps.join(",")
+        steps
+    )
+}
+
+fn steps_json(steps: &[Step]) -> String {
+    steps
+        .iter()
+        .map(|st| {
+            format!(
+                "{{\"title\":{},\"text\":{},\"latex\":{}}}",
+                json_string(st.title),
+                json_string(&st.text),
+                json_string(&st.latex)
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// The JSON object for a solved system: one entry per unknown.
+pub fn system_to_json(s: &SystemSolution) -> String {
+    let solutions: Vec<String> = s
+        .values
+        .iter()
+        .map(|(n, v)| format!("{}:{}", json_string(n), text(v)))
+        .collect();
+    let latex: Vec<String> = s
+        .values
+        .iter()
+        .map(|(n, v)| format!("{}:{}", json_string(n), json_string(&to_latex(v))))
+        .collect();
+    let constants: Vec<String> = s.constants.iter().map(|c| json_string(c)).collect();
+    format!(
+        "{{\"solutions\":{{{}}},\"latex\":{{{}}},\"exact\":{},\"constants\":[{}],\"steps\":[{}]}}",
+        solutions.join(","),
+        latex.join(","),
+        s.exact,
+        constants.join(","),
+        steps_json(&s.steps)
     )
 }

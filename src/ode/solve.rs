@@ -81,7 +81,7 @@ fn step_text(title: &'static str, text: String, latex: String) -> Step {
 /// Whether `e` is zero: exactly (expanded, then simplified), or — when the
 /// algebra cannot show it — numerically at several points (with every
 /// symbol given a value) to 1e-9 relative.
-fn vanishes(e: &Expr, a: &Assumptions) -> bool {
+pub(crate) fn vanishes(e: &Expr, a: &Assumptions) -> bool {
     let n = cas::normal(e);
     if n.is_zero() || cas::simplify(&n, a).is_zero() {
         return true;
@@ -353,7 +353,10 @@ fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
 /// Values of some of the constants that satisfy the condition equations:
 /// all of them when there are as many conditions as constants, otherwise
 /// the first subset (in order) that the equations determine.
-fn choose_constants(equations: &[Expr], names: &[String]) -> OdeResult<Vec<(String, Expr)>> {
+pub(crate) fn choose_constants(
+    equations: &[Expr],
+    names: &[String],
+) -> OdeResult<Vec<(String, Expr)>> {
     let m = equations.len();
     let mut subsets: Vec<Vec<usize>> = Vec::new();
     let n = names.len();

@@ -20,7 +20,7 @@ pub const BUILTINS: &[Builtin] = &[
     pure("dsolve", 1, VARIADIC, "dsolve('D2x + 16*x = 0', 'x(0) = 0', 'Dx(0) = 6'): closed-form solution of a linear constant-coefficient ODE; also dsolve(eq, conds) with syms x(t), and 'Steps', true", dsolve),
 ];
 
-fn dsolve(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
     // Trailing options.
     let mut args: Vec<Value> = args.to_vec();
     let mut steps = false;
@@ -50,9 +50,33 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         from_symbolic(&args)?
     };
     let [unknown] = parsed.unknowns.as_slice() else {
-        return Err(invalid(
-            "dsolve: systems of equations are not solved in closed form yet; use ode45",
-        ));
+        let problem = ode::SystemProblem {
+            equations: parsed.equations.clone(),
+            unknowns: parsed.unknowns.clone(),
+            var: parsed.var.clone(),
+            conditions: parsed.conditions.clone(),
+        };
+        let solution = ode::dsolve_system(&problem, &ctx.assumptions)?;
+        if steps {
+            for s in &solution.steps {
+                ctx.print(&format!("{}: {}\n", s.title, s.text));
+            }
+        }
+        // [x, y] = dsolve(...) gives each; one output is a struct, as in MATLAB.
+        if nargout > 1 {
+            return Ok(Outputs::Many(
+                solution
+                    .values
+                    .into_iter()
+                    .map(|(_, v)| SymValue::scalar(v).into_value())
+                    .collect(),
+            ));
+        }
+        let mut s = super::super::value::Struct::new();
+        for (name, v) in solution.values {
+            s.set(&name, SymValue::scalar(v).into_value());
+        }
+        return Ok(Outputs::One(Value::Struct(std::rc::Rc::new(s))));
     };
     let [equation] = parsed.equations.as_slice() else {
         return Err(invalid(

@@ -1,0 +1,391 @@
+//! Systems of linear constant-coefficient ODEs in several unknowns
+//! (`Dx = y, Dy = -x`; `M x'' + K x = 0` written out), solved by the
+//! operator-determinant method: with `P(s)` the matrix of the equations'
+//! coefficient polynomials, every component is a combination of the real
+//! basis belonging to the roots of `det P(s)`; an ansatz with unknown
+//! coefficients, equated term by term, leaves exactly as many free
+//! coefficients as the solution space has dimensions, and those become
+//! `C1, C2, …`. A forcing gets a polynomial-times-exponential trial of
+//! degree raised by the resonance multiplicity, found the same way.
+//!
+//! Owns: `SystemProblem`, `SystemSolution` and `dsolve_system`. It must
+//! not read text (see `input`).
+
+use crate::cas::{self, Assumptions, Expr, Func, Node};
+
+use super::error::{OdeError, OdeResult};
+use super::homogeneous::{basis, roots_of, CharRoot, CHAR_VAR};
+use super::linear::extract_many;
+use super::particular::families;
+use super::solve::{choose_constants, vanishes, Step};
+
+/// Equations in several unknowns with their conditions.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemProblem {
+    /// `lhs - rhs` of each equation.
+    pub equations: Vec<Expr>,
+    /// The unknowns, in output order.
+    pub unknowns: Vec<String>,
+    /// The independent variable.
+    pub var: String,
+    /// Conditions `lhs - rhs = 0`.
+    pub conditions: Vec<Expr>,
+}
+
+/// The answer for a system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SystemSolution {
+    /// Each unknown with its solution.
+    pub values: Vec<(String, Expr)>,
+    /// The roots of the determinant.
+    pub roots: Vec<CharRoot>,
+    /// Constants left.
+    pub constants: Vec<String>,
+    /// Whether the roots were exact.
+    pub exact: bool,
+    /// The explanation.
+    pub steps: Vec<Step>,
+}
+
+/// Most unknowns (the determinant is expanded by cofactors).
+const MAX_UNKNOWNS: usize = 6;
+
+fn determinant(m: &[Vec<Expr>]) -> Expr {
+    match m.len() {
+        0 => Expr::int(1),
+        1 => m[0][0].clone(),
+        n => Expr::add(
+            (0..n)
+                .filter(|&j| !m[0][j].is_zero())
+                .map(|j| {
+                    let minor: Vec<Vec<Expr>> = m[1..]
+                        .iter()
+                        .map(|row| {
+                            row.iter()
+                                .enumerate()
+                                .filter(|(k, _)| *k != j)
+                                .map(|(_, e)| e.clone())
+                                .collect()
+                        })
+                        .collect();
+                    let sign = if j % 2 == 0 { 1 } else { -1 };
+                    Expr::int(sign).times(&m[0][j]).times(&determinant(&minor))
+                })
+                .collect(),
+        ),
+    }
+}
+
+/// `Σ_k a_k D^k y`.
+fn apply(coeffs: &[Expr], y: &Expr, var: &str) -> Expr {
+    let mut d = y.clone();
+    let mut terms = Vec::new();
+    for (k, a) in coeffs.iter().enumerate() {
+        if k > 0 {
+            d = cas::differentiate(&d, var);
+        }
+        if !a.is_zero() {
+            terms.push(a.times(&d));
+        }
+    }
+    Expr::add(terms)
+}
+
+/// One equation per distinct dependence on `var` (the coefficients of
+/// the basis functions must vanish separately).
+fn coefficient_equations(residual: &Expr, var: &str) -> OdeResult<Vec<Expr>> {
+    let expanded = cas::expand(residual)?;
+    let terms = match expanded.node() {
+        Node::Add(v) => v.clone(),
+        _ if expanded.is_zero() => Vec::new(),
+        _ => vec![expanded.clone()],
+    };
+    let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
+    for term in terms {
+        let factors = match term.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![term.clone()],
+        };
+        let (dep, free): (Vec<Expr>, Vec<Expr>) =
+            factors.into_iter().partition(|f| !f.free_of(var));
+        let key = Expr::mul(dep);
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some(g) => g.1.push(Expr::mul(free)),
+            None => groups.push((key, vec![Expr::mul(free)])),
+        }
+    }
+    Ok(groups.into_iter().map(|(_, c)| Expr::add(c)).collect())
+}
+
+/// Solve a system.
+pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution> {
+    let n = p.unknowns.len();
+    if n > MAX_UNKNOWNS {
+        return Err(OdeError::NotAnOde(format!(
+            "at most {MAX_UNKNOWNS} unknowns are supported"
+        )));
+    }
+    if p.equations.len() != n {
+        return Err(OdeError::NotAnOde(format!(
+            "{} equations for {n} unknowns ({}): give one equation per unknown",
+            p.equations.len(),
+            p.unknowns.join(", ")
+        )));
+    }
+    let mut operator = Vec::with_capacity(n);
+    let mut forcing = Vec::with_capacity(n);
+    for eq in &p.equations {
+        let (c, f) = extract_many(eq, &p.unknowns, &p.var)?;
+        operator.push(c);
+        forcing.push(f);
+    }
+    let r = Expr::sym(CHAR_VAR);
+    let matrix: Vec<Vec<Expr>> = operator
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|c| cas::poly::from_coefficients(c, &r))
+                .collect()
+        })
+        .collect();
+    let det = cas::expand(&determinant(&matrix))?;
+    let det_coeffs = cas::poly::coefficients(&det, CHAR_VAR)?;
+    if det_coeffs.len() < 2 {
+        return Err(OdeError::NotAnOde(
+            "the system's operator determinant is constant: it determines the unknowns without integration constants, or not at all".into(),
+        ));
+    }
+    let mut steps = vec![Step {
+        title: "operator determinant",
+        text: format!(
+            "{} = 0",
+            cas::to_matlab(&cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]))
+        ),
+        latex: format!(
+            "{}=0",
+            cas::to_latex(&cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]))
+        ),
+    }];
+    let rs = roots_of(&det_coeffs, a)?;
+    let fundamental = basis(&rs, &p.var);
+    let dimension = fundamental.len();
+
+    // Homogeneous part: x_i = Σ_m c_im φ_m, constrained by the equations.
+    let names: Vec<Vec<String>> = (0..n)
+        .map(|i| (0..dimension).map(|m| format!("odelab_c{i}_{m}")).collect())
+        .collect();
+    let ansatz: Vec<Expr> = names
+        .iter()
+        .map(|row| {
+            Expr::add(
+                row.iter()
+                    .zip(&fundamental)
+                    .map(|(c, f)| Expr::sym(c).times(f))
+                    .collect(),
+            )
+        })
+        .collect();
+    let mut equations = Vec::new();
+    for row in &operator {
+        let lhs = Expr::add(
+            row.iter()
+                .zip(&ansatz)
+                .map(|(c, x)| apply(c, x, &p.var))
+                .collect(),
+        );
+        equations.extend(coefficient_equations(&lhs, &p.var)?);
+    }
+    let flat: Vec<&str> = names.iter().flatten().map(String::as_str).collect();
+    let solved = cas::solve_linear_free(&equations, &flat)?;
+    let constants: Vec<String> = (1..=solved.free.len()).map(|k| format!("C{k}")).collect();
+    let renaming: Vec<(&str, Expr)> = solved
+        .free
+        .iter()
+        .zip(&constants)
+        .map(|(&k, c)| (flat[k], Expr::sym(c)))
+        .collect();
+    let coefficient_values: Vec<(&str, Expr)> = flat
+        .iter()
+        .zip(&solved.values)
+        .map(|(n, v)| (*n, cas::substitute(v, &renaming)))
+        .collect();
+    let mut values: Vec<Expr> = ansatz
+        .iter()
+        .map(|x| cas::substitute(x, &coefficient_values))
+        .collect();
+
+    // Particular part, one forcing family at a time.
+    let t = Expr::sym(&p.var);
+    let mut fams: Vec<(Expr, Expr, u32)> = Vec::new();
+    let mut per_equation = Vec::with_capacity(n);
+    for f in &forcing {
+        let fs = families(f, &p.var)?;
+        for fam in &fs {
+            match fams
+                .iter_mut()
+                .find(|(r, w, _)| *r == fam.rate && *w == fam.frequency)
+            {
+                Some(slot) => slot.2 = slot.2.max(fam.degree),
+                None => fams.push((fam.rate.clone(), fam.frequency.clone(), fam.degree)),
+            }
+        }
+        per_equation.push(fs);
+    }
+    for (rate, frequency, degree) in fams {
+        let s = rs
+            .iter()
+            .find(|root| {
+                cas::normal(&root.re.minus(&rate)).is_zero()
+                    && cas::normal(&root.im.minus(&frequency)).is_zero()
+            })
+            .map_or(0, |root| root.multiplicity);
+        let growth = if rate.is_zero() {
+            Expr::int(1)
+        } else {
+            Expr::call(Func::Exp, vec![rate.times(&t)])
+        };
+        let w = frequency.times(&t);
+        let mut trial_names = Vec::new();
+        let trials: Vec<Expr> = (0..n)
+            .map(|i| {
+                let mut parts = Vec::new();
+                for k in 0..=(degree + s) {
+                    let base = Expr::pow(t.clone(), Expr::int(i64::from(k))).times(&growth);
+                    let a = format!("odelab_p{i}_a{k}");
+                    if frequency.is_zero() {
+                        parts.push(Expr::sym(&a).times(&base));
+                        trial_names.push(a);
+                    } else {
+                        let b = format!("odelab_p{i}_b{k}");
+                        parts.push(
+                            Expr::sym(&a)
+                                .times(&base)
+                                .times(&Expr::call(Func::Cos, vec![w.clone()])),
+                        );
+                        parts.push(
+                            Expr::sym(&b)
+                                .times(&base)
+                                .times(&Expr::call(Func::Sin, vec![w.clone()])),
+                        );
+                        trial_names.push(a);
+                        trial_names.push(b);
+                    }
+                }
+                Expr::add(parts)
+            })
+            .collect();
+        let mut eqs = Vec::new();
+        for (row, fs) in operator.iter().zip(&per_equation) {
+            let part: Vec<Expr> = fs
+                .iter()
+                .filter(|f| f.rate == rate && f.frequency == frequency)
+                .flat_map(|f| f.terms.clone())
+                .collect();
+            let lhs = Expr::add(
+                row.iter()
+                    .zip(&trials)
+                    .map(|(c, x)| apply(c, x, &p.var))
+                    .collect(),
+            );
+            eqs.extend(coefficient_equations(&lhs.minus(&Expr::add(part)), &p.var)?);
+        }
+        let names: Vec<&str> = trial_names.iter().map(String::as_str).collect();
+        let solved = cas::solve_linear_free(&eqs, &names)?;
+        // Free trial coefficients add homogeneous solutions: take them 0.
+        let zero: Vec<(&str, Expr)> = solved
+            .free
+            .iter()
+            .map(|&k| (names[k], Expr::int(0)))
+            .collect();
+        let pairs: Vec<(&str, Expr)> = names
+            .iter()
+            .zip(&solved.values)
+            .map(|(n, v)| (*n, cas::substitute(v, &zero)))
+            .collect();
+        for (v, trial) in values.iter_mut().zip(&trials) {
+            *v = v.plus(&cas::substitute(trial, &pairs));
+        }
+    }
+
+    // Conditions.
+    let mut remaining = constants.clone();
+    if !p.conditions.is_empty() {
+        let eqs: Vec<Expr> = p
+            .conditions
+            .iter()
+            .map(|c| {
+                let mut e = c.clone();
+                for (name, v) in p.unknowns.iter().zip(&values) {
+                    e = cas::substitute_function(&e, name, &p.var, v);
+                }
+                cas::normal(&e)
+            })
+            .collect();
+        if eqs.len() > constants.len() {
+            return Err(OdeError::BadConditions(format!(
+                "{} conditions but the solution has only {} constants",
+                eqs.len(),
+                constants.len()
+            )));
+        }
+        let chosen = choose_constants(&eqs, &constants)?;
+        let pairs: Vec<(&str, Expr)> = chosen
+            .iter()
+            .map(|(c, v)| (c.as_str(), v.clone()))
+            .collect();
+        for v in values.iter_mut() {
+            *v = cas::substitute(v, &pairs);
+        }
+        remaining.retain(|c| !chosen.iter().any(|(d, _)| d == c));
+        let renamed: Vec<(&str, Expr)> = remaining
+            .iter()
+            .enumerate()
+            .map(|(k, c)| (c.as_str(), Expr::sym(&format!("C{}", k + 1))))
+            .collect();
+        for v in values.iter_mut() {
+            *v = cas::substitute(v, &renamed);
+        }
+        remaining = (1..=remaining.len()).map(|k| format!("C{k}")).collect();
+    }
+    let values: Vec<Expr> = values.iter().map(|v| cas::simplify(v, a)).collect();
+
+    // Verification.
+    for (eq, name) in p.equations.iter().zip(&p.unknowns) {
+        let mut e = eq.clone();
+        for (u, v) in p.unknowns.iter().zip(&values) {
+            e = cas::substitute_function(&e, u, &p.var, v);
+        }
+        if !vanishes(&e, a) {
+            return Err(OdeError::VerificationFailed {
+                solution: values[0].clone(),
+                what: format!("the equation for {name}"),
+            });
+        }
+    }
+    for c in &p.conditions {
+        let mut e = c.clone();
+        for (u, v) in p.unknowns.iter().zip(&values) {
+            e = cas::substitute_function(&e, u, &p.var, v);
+        }
+        if !vanishes(&e, a) {
+            return Err(OdeError::VerificationFailed {
+                solution: values[0].clone(),
+                what: format!("the condition {} = 0", cas::to_matlab(c)),
+            });
+        }
+    }
+    for (u, v) in p.unknowns.iter().zip(&values) {
+        steps.push(Step {
+            title: "solution",
+            text: format!("{u} = {}", cas::to_matlab(v)),
+            latex: format!("{u}={}", cas::to_latex(v)),
+        });
+    }
+    Ok(SystemSolution {
+        values: p.unknowns.iter().cloned().zip(values).collect(),
+        exact: rs.iter().all(|r| r.exact),
+        roots: rs,
+        constants: remaining,
+        steps,
+    })
+}
