@@ -97,7 +97,7 @@ impl Number {
     /// The value as a small integer, when it is one exactly.
     pub fn as_i64(&self) -> Option<i64> {
         match self {
-            Number::Rational(r) if r.is_integer() => r.to_integer().to_i64(),
+            Number::Rational(r) if r.is_integer() => r.numer().to_i64(),
             _ => None,
         }
     }
