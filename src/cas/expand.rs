@@ -51,6 +51,14 @@ pub fn expand(e: &Expr) -> CasResult<Expr> {
         },
         Node::Call(f @ (Func::Sin | Func::Cos), args) => match args.first().map(Expr::node) {
             Some(Node::Add(terms)) => {
+                // The sine or cosine of an n-term sum has up to 2^(n-1)
+                // terms (the same bound-first check as `multiply_out`).
+                if terms.len() - 1 > MAX_TERMS.ilog2() as usize {
+                    return Err(CasError::TooLarge {
+                        what: "the expansion",
+                        limit: MAX_TERMS,
+                    });
+                }
                 let (first, rest) = (&terms[0], Expr::add(terms[1..].to_vec()));
                 let (s, c) = (Func::Sin, Func::Cos);
                 let call = |g: Func, u: &Expr| Expr::call(g, vec![u.clone()]);

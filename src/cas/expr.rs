@@ -429,6 +429,11 @@ impl Expr {
                     return Expr::num(v);
                 }
             } else if let (Some(br), Some(er)) = (b.as_rational(), e.as_rational()) {
+                // 0^(p/q) = 0 for p/q > 0 (`sqrt(0)`; `rational_power`
+                // leaves zero alone).
+                if br.is_zero() && er.is_positive() {
+                    return Expr::int(0);
+                }
                 if let Some(e) = rational_power(br, er) {
                     return e;
                 }
