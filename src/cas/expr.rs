@@ -257,6 +257,7 @@ impl Expr {
         }
         pairs.sort_by(|a, b| a.0.cmp_canonical(&b.0));
         let mut out: Vec<Expr> = Vec::with_capacity(pairs.len() + 1);
+        let mut distributed = false;
         let mut i = 0;
         while i < pairs.len() {
             let mut c = pairs[i].1.clone();
@@ -266,12 +267,26 @@ impl Expr {
                 j += 1;
             }
             if !c.is_zero() || !c.is_exact() {
-                out.push(Expr::with_coefficient(c, &pairs[i].0));
+                let rest = &pairs[i].0;
+                let holds_sum = matches!(rest.node(), Node::Mul(f) if f.iter().any(|x| matches!(x.node(), Node::Add(_))));
+                if holds_sum && !(c.is_one() && c.is_exact()) {
+                    // y*(x + 1) + y*(x + 1) is y*(2*x + 2): the coefficient
+                    // goes into the sum, as `mul` puts it, so the form is
+                    // unique; the new term may now match another.
+                    out.push(Expr::mul(vec![Expr::num(c), rest.clone()]));
+                    distributed = true;
+                } else {
+                    out.push(Expr::with_coefficient(c, rest));
+                }
             }
             i = j;
         }
         if !constant.is_zero() || (!constant.is_exact() && out.is_empty()) {
             out.push(Expr::num(constant));
+        }
+        if distributed {
+            // Each pass merges terms or changes nothing more: it ends.
+            return Expr::add(out);
         }
         out.sort_by(|a, b| a.cmp_canonical(b));
         match out.len() {
@@ -458,6 +473,11 @@ impl Expr {
                     return Expr::num(v);
                 }
             } else if let (Some(br), Some(er)) = (b.as_rational(), e.as_rational()) {
+                // 0^(p/q) = 0 for p/q > 0 (`sqrt(0)`; `rational_power`
+                // leaves zero alone).
+                if br.is_zero() && er.is_positive() {
+                    return Expr::int(0);
+                }
                 if let Some(e) = rational_power(br, er) {
                     return e;
                 }

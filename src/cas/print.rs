@@ -269,7 +269,10 @@ fn split_term(t: &Expr) -> Term {
     for f in factors.iter().filter(|f| f.as_number().is_none()) {
         let (b, x) = f.split_power();
         match x.as_number() {
-            Some(n) if n.is_negative() => denom.push(Expr::pow(b, Expr::num(n.neg()))),
+            // (0^-2 stays as it is: below the bar it would fold to 0.)
+            Some(n) if n.is_negative() && !b.is_zero() => {
+                denom.push(Expr::pow(b, Expr::num(n.neg())))
+            }
             _ => numer.push(f.clone()),
         }
     }

@@ -95,10 +95,27 @@ pub fn simplify(e: &Expr, a: &Assumptions) -> Expr {
 
 /// `simplify`, reporting each rule applied.
 pub fn simplify_traced(e: &Expr, a: &Assumptions, trace: &mut dyn Trace) -> Expr {
-    // Numbers, symbols and constants are as simple as they get.
-    if e.children().is_empty() {
+    // Numbers, symbols and constants are as simple as they get; an
+    // undefined expression (`pi/0`) is left for `check` to refuse rather
+    // than "simplified" into a number.
+    if e.children().is_empty() || super::check::check(e).is_err() {
         return e.clone();
     }
+    // The shortest form found can itself have a shorter one: repeat to a
+    // fixed point (bounded), so that simplify is idempotent.
+    let mut current = e.clone();
+    for _ in 0..MAX_PASSES {
+        let next = simplify_round(&current, a, trace);
+        if next == current {
+            break;
+        }
+        current = next;
+    }
+    current
+}
+
+/// One round: the rules, then the shortest whole-expression form.
+fn simplify_round(e: &Expr, a: &Assumptions, trace: &mut dyn Trace) -> Expr {
     let base = apply_rules(e, a, trace);
     let mut best = base.clone();
     let mut best_len = to_matlab(&best).len();
