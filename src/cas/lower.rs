@@ -75,6 +75,53 @@ pub fn lower_with(e: &SExpr, hook: &Hook) -> Result<Expr, LowerError> {
         Ast::Paren(inner) => lower(inner)?,
         Ast::Unary(UnOp::Neg, x) => lower(x)?.negate(),
         Ast::Unary(UnOp::Plus, x) => lower(x)?,
+        // A chain `a + b - c + ...` (or `a*b/c*...`) is read along its left
+        // spine without recursing, and built in one canonical sum (product):
+        // long chains cost neither stack nor repeated re-sorting.
+        Ast::Binary(
+            op
+            @ (BinOp::Add | BinOp::Sub | BinOp::Mul | BinOp::Div | BinOp::MatMul | BinOp::MatDiv),
+            _,
+            _,
+        ) => {
+            let additive = matches!(op, BinOp::Add | BinOp::Sub);
+            let mut operands: Vec<(bool, &SExpr)> = Vec::new();
+            let mut node = e;
+            loop {
+                match &node.node {
+                    Ast::Binary(o @ (BinOp::Add | BinOp::Sub), l, r)
+                        if additive && hook(node).is_none() =>
+                    {
+                        operands.push((*o == BinOp::Sub, r));
+                        node = l;
+                    }
+                    Ast::Binary(
+                        o @ (BinOp::Mul | BinOp::Div | BinOp::MatMul | BinOp::MatDiv),
+                        l,
+                        r,
+                    ) if !additive && hook(node).is_none() => {
+                        operands.push((matches!(o, BinOp::Div | BinOp::MatDiv), r));
+                        node = l;
+                    }
+                    _ => break,
+                }
+            }
+            let mut parts = Vec::with_capacity(operands.len() + 1);
+            parts.push(lower(node)?);
+            for (inverted, x) in operands.into_iter().rev() {
+                let v = lower(x)?;
+                parts.push(match (additive, inverted) {
+                    (true, true) => v.negate(),
+                    (false, true) => Expr::pow(v, Expr::int(-1)),
+                    _ => v,
+                });
+            }
+            if additive {
+                Expr::add(parts)
+            } else {
+                Expr::mul(parts)
+            }
+        }
         Ast::Binary(op, a, b) => {
             let (a, b) = (lower(a)?, lower(b)?);
             match op {
