@@ -123,7 +123,10 @@ pub fn dsolve_command(
     }
     let fail = |message: String| {
         let out = if json {
-            format!("{{\"error\":{}}}\n", diag::json_string(message.trim_end()))
+            // The sentence alone; the caret picture goes to standard error.
+            let first = message.lines().next().unwrap_or("");
+            let sentence = first.strip_prefix("error: ").unwrap_or(first);
+            format!("{{\"error\":{}}}\n", diag::json_string(sentence))
         } else {
             String::new()
         };
@@ -138,7 +141,7 @@ pub fn dsolve_command(
             conditions: parsed.conditions.clone(),
         };
         let solution = crate::ode::dsolve_system(&problem, &crate::cas::Assumptions::new())
-            .map_err(|e| fail(format!("error: {e}\n")))?;
+            .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
         if json {
             return Ok(format!(
                 "{}\n",
@@ -163,7 +166,7 @@ pub fn dsolve_command(
         conditions: parsed.conditions.clone(),
     };
     let solution = crate::ode::dsolve(&problem, &crate::cas::Assumptions::new())
-        .map_err(|e| fail(format!("error: {e}\n")))?;
+        .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
     Ok(if json {
         format!("{}\n", crate::ode::report::to_json(&solution))
     } else {
@@ -180,4 +183,20 @@ pub fn dsolve_command(
         ));
         out
     })
+}
+
+/// An error about the equation as a whole, with the caret under all of
+/// its first argument.
+fn whole_argument(message: &str, args: &[String]) -> String {
+    struct Whole<'a>(&'a str, usize);
+    impl Report for Whole<'_> {
+        fn message(&self) -> String {
+            self.0.to_string()
+        }
+        fn span(&self) -> Option<Span> {
+            (self.1 > 0).then(|| Span::new(0, self.1))
+        }
+    }
+    let text = args.first().map_or("", String::as_str);
+    diag::render(&Whole(message, text.len()), text, "argument 1")
 }

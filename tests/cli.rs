@@ -137,3 +137,40 @@ fn bad_usage_exits_2() {
     assert_eq!(code, 2);
     assert!(err.contains("no such file"), "{err}");
 }
+
+#[test]
+fn dsolve_prints_the_answer_and_json() {
+    let (code, out, _) = odelab(&["dsolve", "D2x+16*x=0", "Dx(0)=6", "x(0)=0"], "");
+    assert_eq!((code, out.as_str()), (0, "x = 3/2*sin(4*t)\n"));
+    let (code, out, _) = odelab(&["dsolve", "D2f + 2*Df = 0", "--var", "x", "--json"], "");
+    assert_eq!(code, 0);
+    assert!(
+        out.starts_with("{\"solutions\":{\"f\":\"C1*exp(-2*x) + C2\"}"),
+        "{out}"
+    );
+    assert_eq!(out.lines().count(), 1, "one JSON object: {out}");
+    let (code, out, _) = odelab(
+        &["dsolve", "D2x+16*x=0", "x(0)=0", "Dx(0)=6", "--steps"],
+        "",
+    );
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("characteristic equation: r^2 + 16 = 0"),
+        "{out}"
+    );
+    assert!(out.ends_with("x = 3/2*sin(4*t)\n"), "{out}");
+}
+
+#[test]
+fn dsolve_errors_exit_1_with_a_caret() {
+    let (code, out, err) = odelab(&["dsolve", "D2x + x*Dx = 0", "--json"], "");
+    assert_eq!(code, 1);
+    assert!(out.starts_with("{\"error\":\"not linear in x"), "{out}");
+    assert!(err.contains("^^^^"), "{err}");
+    let (code, _, err) = odelab(&["dsolve", "D2x + 16*x = foo(t)"], "");
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("unknown function 'foo'") && err.contains("^^^^^^"),
+        "{err}"
+    );
+}
