@@ -257,6 +257,11 @@ fn in_the_language() {
         run("[x, y] = dsolve('Dx=y', 'Dy=-x', 'x(0)=1', 'y(0)=0')"),
         "x = cos(t)\ny = -sin(t)\n"
     );
+    // Symbolic equations: the outputs in alphabetical order of the unknowns.
+    assert_eq!(
+        run("syms x(t) y(t)\n[a, b] = dsolve([diff(x,t) == y, diff(y,t) == -x], [x(0)==1, y(0)==0])"),
+        "a = cos(t)\nb = -sin(t)\n"
+    );
     assert_eq!(
         run("S = dsolve('Dx=y', 'Dy=-x', 'x(0)=1', 'y(0)=0');\nS.y"),
         "ans = -sin(t)\n"

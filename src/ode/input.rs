@@ -159,6 +159,8 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
     for e in &parsed {
         differentiated(e, &mut unknowns);
     }
+    // Solutions come in alphabetical order of the unknowns, as MATLAB's do.
+    unknowns.sort();
     if unknowns.is_empty() {
         return Err(InputError {
             message: "no derivative in the equation: write D2x, Dx or x'' for the derivatives of the unknown".into(),

@@ -120,6 +120,8 @@ fn from_symbolic(args: &[Value]) -> EvalResult<input::Parsed> {
     for e in &equations {
         linear::unknowns_in(e, &mut unknowns);
     }
+    // Outputs come in alphabetical order of the unknowns, as MATLAB's do.
+    unknowns.sort();
     let var = equations
         .iter()
         .find_map(function_variable)
