@@ -20,5 +20,5 @@ pub mod system;
 
 pub use classify::{Classification, Regime};
 pub use error::{OdeError, OdeResult};
-pub use solve::{dsolve, Problem, Solution, Step};
+pub use solve::{dsolve, dsolve_cases, Case, Problem, Solution, Step};
 pub use system::{dsolve_system, SystemProblem, SystemSolution};

@@ -165,8 +165,29 @@ pub fn dsolve_command(
         var: parsed.var.clone(),
         conditions: parsed.conditions.clone(),
     };
-    let solution = crate::ode::dsolve(&problem, &crate::cas::Assumptions::new())
-        .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
+    let none = crate::cas::Assumptions::new();
+    let solution = match crate::ode::dsolve(&problem, &none) {
+        Ok(s) => s,
+        // The parameters decide the regime: every case, with its condition.
+        Err(crate::ode::OdeError::UndecidedSign { .. }) => {
+            let cases = crate::ode::dsolve_cases(&problem, &none)
+                .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
+            if json {
+                return Ok(format!("{}\n", crate::ode::report::cases_to_json(&cases)));
+            }
+            let mut out = String::new();
+            for c in &cases {
+                out.push_str(&format!(
+                    "{} = {}    if {}\n",
+                    c.solution.unknown,
+                    crate::cas::to_matlab(&c.solution.value),
+                    c.condition
+                ));
+            }
+            return Ok(out);
+        }
+        Err(e) => return Err(fail(whole_argument(&e.to_string(), &all))),
+    };
     Ok(if json {
         format!("{}\n", crate::ode::report::to_json(&solution))
     } else {

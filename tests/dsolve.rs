@@ -170,6 +170,40 @@ fn conditions_at_other_points() {
 }
 
 #[test]
+fn symbolic_parameters() {
+    // w taken positive (a frequency): C1 cos(wt) + C2 sin(wt).
+    check(&["D2x + w^2*x = 0"], "x = C1*cos(t*w) + C2*sin(t*w)");
+    // Forced, away from resonance: x_p = F cos(Wt)/(k - m W^2).
+    check(
+        &["m*D2x + k*x = F*cos(W*t)"],
+        "x = C1*cos(sqrt(k)*t/sqrt(m)) + C2*sin(sqrt(k)*t/sqrt(m)) + F*cos(W*t)/(-W^2*m + k)",
+    );
+    // All three symbolic: the three regimes as cases, each verified (the
+    // critical one at c = 2*sqrt(k*m)).
+    let out = solve(&["m*D2x + c*Dx + k*x = 0"]);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 3, "{out}");
+    assert!(
+        lines[0].ends_with("if c^2 - 4*k*m < 0") && lines[0].contains("cos("),
+        "{out}"
+    );
+    assert_eq!(
+        lines[1],
+        "x = exp(-c*t/(2*m))*(C2*t + C1)    if c^2 - 4*k*m = 0"
+    );
+    assert!(
+        lines[2].ends_with("if c^2 - 4*k*m > 0") && !lines[2].contains("cos("),
+        "{out}"
+    );
+    let args: Vec<String> = vec!["m*D2x + c*Dx + k*x = 0".into()];
+    let json = dsolve_command(&args, None, true, false).expect("cases");
+    assert!(
+        json.starts_with("{\"cases\":[{\"condition\":\"c^2 - 4*k*m < 0\""),
+        "{json}"
+    );
+}
+
+#[test]
 fn systems() {
     // x' = y, y' = -x: x'' = -x; x(0) = 1, y(0) = x'(0) = 0 → x = cos t, y = -sin t.
     check(

@@ -45,19 +45,29 @@ pub fn characteristic(ode: &LinearOde) -> Expr {
 
 /// The roots of the characteristic polynomial (each conjugate pair once,
 /// with positive imaginary part), real roots first by value.
-pub fn roots(ode: &LinearOde, a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
-    roots_of(&ode.coeffs, a)
+pub fn roots(ode: &LinearOde, a: &Assumptions, forced: Option<Sign>) -> OdeResult<Vec<CharRoot>> {
+    roots_forced(&ode.coeffs, a, forced)
 }
 
 /// The roots of `Σ c[k] r^k` (each conjugate pair once, with positive
 /// imaginary part).
 pub fn roots_of(coeffs: &[Expr], a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
+    roots_forced(coeffs, a, None)
+}
+
+/// `roots_of`, with the sign of a symbolic quadratic's discriminant given
+/// (one case of a case split) when the assumptions do not decide it.
+pub fn roots_forced(
+    coeffs: &[Expr],
+    a: &Assumptions,
+    forced: Option<Sign>,
+) -> OdeResult<Vec<CharRoot>> {
     let r = Expr::sym(CHAR_VAR);
     let p = cas::poly::from_coefficients(coeffs, &r);
     // The quadratic case with symbolic coefficients decides its
     // discriminant's sign from the assumptions.
     if coeffs.len() == 3 && coeffs.iter().any(|c| !c.is_constant()) {
-        return symbolic_quadratic(coeffs, a);
+        return symbolic_quadratic(coeffs, a, forced);
     }
     let found = cas::solve_polynomial(&p, CHAR_VAR)?;
     let mut out = Vec::new();
@@ -95,12 +105,20 @@ pub fn roots_of(coeffs: &[Expr], a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
 }
 
 /// `a2 r^2 + a1 r + a0` with symbolic coefficients.
-fn symbolic_quadratic(c: &[Expr], a: &Assumptions) -> OdeResult<Vec<CharRoot>> {
+fn symbolic_quadratic(
+    c: &[Expr],
+    a: &Assumptions,
+    forced: Option<Sign>,
+) -> OdeResult<Vec<CharRoot>> {
     let (a0, a1, a2) = (&c[0], &c[1], &c[2]);
     let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
     let two_a = Expr::int(2).times(a2);
     let re = cas::simplify(&a1.negate().divide(&two_a), a);
-    let sign = a.decide_sign(&disc);
+    let sign = match (a.decide_sign(&disc), forced) {
+        (Sign::Positive | Sign::Negative | Sign::Zero, _) => a.decide_sign(&disc),
+        (_, Some(f)) => f,
+        (s, None) => s,
+    };
     let root = |d: &Expr| cas::simplify(&Expr::pow(d.clone(), Expr::frac(1, 2)).divide(&two_a), a);
     Ok(match sign {
         Sign::Zero => vec![CharRoot {

@@ -8,7 +8,7 @@ use crate::cas::{to_latex, to_matlab, Expr};
 use crate::diag::json_string;
 
 use super::homogeneous::characteristic;
-use super::solve::{Solution, Step};
+use super::solve::{Case, Solution, Step};
 use super::system::SystemSolution;
 
 fn text(e: &Expr) -> String {
@@ -108,4 +108,18 @@ pub fn system_to_json(s: &SystemSolution) -> String {
         constants.join(","),
         steps_json(&s.steps)
     )
+}
+
+/// The JSON object for a case split: `{"cases": [{"condition", ...the
+/// solution's object...}]}`.
+pub fn cases_to_json(cases: &[Case]) -> String {
+    let items: Vec<String> = cases
+        .iter()
+        .map(|c| {
+            let body = to_json(&c.solution);
+            let inner = body.strip_prefix('{').unwrap_or(&body);
+            format!("{{\"condition\":{},{inner}", json_string(&c.condition))
+        })
+        .collect();
+    format!("{{\"cases\":[{}]}}", items.join(","))
 }

@@ -15,6 +15,7 @@ use super::error::{OdeError, OdeResult};
 use super::homogeneous::{basis, characteristic, roots, CharRoot, CHAR_VAR};
 use super::linear::{extract, LinearOde};
 use super::particular::{families, solve_family};
+use crate::cas::Sign;
 
 /// One ODE with its conditions, in canonical form.
 #[derive(Debug, Clone, PartialEq)]
@@ -105,22 +106,7 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
         // Parameters of unknown sign: physical ones (masses, stiffnesses,
         // frequencies) are positive; try that, and say so.
         Err(OdeError::UndecidedSign { expr }) => {
-            let mut positive = a.clone();
-            let mut named = Vec::new();
-            for s in p.equation.symbols() {
-                if *s != *p.var && a.get(&s) == cas::Facts::default() {
-                    positive.set(
-                        &s,
-                        cas::Facts {
-                            positive: true,
-                            nonnegative: true,
-                            real: true,
-                            integer: false,
-                        },
-                    );
-                    named.push(s.to_string());
-                }
-            }
+            let (positive, named) = physical(p, a);
             if named.is_empty() {
                 return Err(OdeError::UndecidedSign { expr });
             }
@@ -140,6 +126,90 @@ pub fn dsolve(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
 }
 
 fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
+    solve_case(p, a, None)
+}
+
+/// One case of the damping split: the discriminant's sign taken as given.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// The condition, as MATLAB text (`c^2 - 4*k*m < 0`).
+    pub condition: String,
+    /// The solution under it.
+    pub solution: Solution,
+}
+
+/// A second-order equation whose regime the parameters decide: the three
+/// cases (discriminant negative, zero, positive), each solved and checked
+/// (the zero case by substituting the parameter value that makes it so).
+pub fn dsolve_cases(p: &Problem, a: &Assumptions) -> OdeResult<Vec<Case>> {
+    let positive = physical(p, a).0;
+    let ode = extract(&p.equation, &p.unknown, &p.var)?;
+    if ode.order() != 2 {
+        return Err(OdeError::NotAnOde(
+            "case splits are for second-order equations".into(),
+        ));
+    }
+    let (a0, a1, a2) = (&ode.coeffs[0], &ode.coeffs[1], &ode.coeffs[2]);
+    let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
+    let d = cas::to_matlab(&disc);
+    let mut out = Vec::new();
+    for (sign, rel) in [
+        (Sign::Negative, "<"),
+        (Sign::Zero, "="),
+        (Sign::Positive, ">"),
+    ] {
+        let solution = solve_case(p, &positive, Some((sign, disc.clone())))?;
+        out.push(Case {
+            condition: format!("{d} {rel} 0"),
+            solution,
+        });
+    }
+    Ok(out)
+}
+
+/// The assumptions with every parameter of unknown sign taken positive,
+/// and their names.
+fn physical(p: &Problem, a: &Assumptions) -> (Assumptions, Vec<String>) {
+    let mut positive = a.clone();
+    let mut named = Vec::new();
+    for s in p.equation.symbols() {
+        if *s != *p.var && a.get(&s) == cas::Facts::default() {
+            positive.set(
+                &s,
+                cas::Facts {
+                    positive: true,
+                    nonnegative: true,
+                    real: true,
+                    integer: false,
+                },
+            );
+            named.push(s.to_string());
+        }
+    }
+    (positive, named)
+}
+
+/// A value of one parameter that makes `disc` zero (for checking the
+/// critically damped case): the first symbol it can be solved for, taking
+/// the positive root when there is one.
+fn making_zero(disc: &Expr, a: &Assumptions) -> Option<(String, Expr)> {
+    for s in disc.symbols() {
+        let Ok(roots) = cas::solve_polynomial(disc, &s) else {
+            continue;
+        };
+        let pick = roots
+            .iter()
+            .map(|r| cas::simplify(&r.value, a))
+            .find(|v| a.decide_sign(v) == Sign::Positive)
+            .or_else(|| roots.last().map(|r| r.value.clone()));
+        if let Some(v) = pick {
+            return Some((s.to_string(), v));
+        }
+    }
+    None
+}
+
+fn solve_case(p: &Problem, a: &Assumptions, forced: Option<(Sign, Expr)>) -> OdeResult<Solution> {
     let ode = extract(&p.equation, &p.unknown, &p.var)?;
     let mut steps = vec![step_text("equation", ode.text(), ode.latex())];
     let n = ode.order();
@@ -151,7 +221,20 @@ fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
         format!("{} = 0", cas::to_matlab(&chi)),
         format!("{}=0", cas::to_latex(&chi)),
     ));
-    let rs = roots(&ode, a)?;
+    let rs = roots(&ode, a, forced.as_ref().map(|f| f.0))?;
+    // The zero case holds only where the discriminant vanishes: check it
+    // there.
+    let on_zero: Vec<(String, Expr)> = match &forced {
+        Some((Sign::Zero, disc)) => making_zero(disc, a).into_iter().collect(),
+        _ => Vec::new(),
+    };
+    let restrict = |e: &Expr| {
+        let pairs: Vec<(&str, Expr)> = on_zero
+            .iter()
+            .map(|(n, v)| (n.as_str(), v.clone()))
+            .collect();
+        cas::substitute(e, &pairs)
+    };
     let exact = rs.iter().all(|r| r.exact);
     let root_text: Vec<String> = rs
         .iter()
@@ -314,7 +397,7 @@ fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
     let _ = t;
 
     // Verification by substitution, never skipped.
-    let residual = ode.apply(&value).minus(&ode.forcing);
+    let residual = restrict(&ode.apply(&value).minus(&ode.forcing));
     if !vanishes(&residual, a) {
         return Err(OdeError::VerificationFailed {
             solution: value,
@@ -322,7 +405,7 @@ fn solve_under(p: &Problem, a: &Assumptions) -> OdeResult<Solution> {
         });
     }
     for c in &p.conditions {
-        let r = cas::substitute_function(c, &p.unknown, &p.var, &value);
+        let r = restrict(&cas::substitute_function(c, &p.unknown, &p.var, &value));
         if !vanishes(&r, a) {
             return Err(OdeError::VerificationFailed {
                 solution: value,

@@ -89,7 +89,27 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
         var: parsed.var.clone(),
         conditions: parsed.conditions.clone(),
     };
-    let solution = ode::dsolve(&problem, &ctx.assumptions)?;
+    let solution = match ode::dsolve(&problem, &ctx.assumptions) {
+        Ok(s) => s,
+        Err(ode::OdeError::UndecidedSign { .. }) => {
+            // The parameters decide the regime: one row per case, and a
+            // warning that says which is which (never a silent choice).
+            let cases = ode::dsolve_cases(&problem, &ctx.assumptions)?;
+            let conditions: Vec<String> = cases
+                .iter()
+                .enumerate()
+                .map(|(k, c)| format!("row {}: {}", k + 1, c.condition))
+                .collect();
+            ctx.warn(&format!(
+                "dsolve: the answer depends on the parameters; {} (use assume(...) to choose)",
+                conditions.join("; ")
+            ));
+            let n = cases.len();
+            let values = cases.into_iter().map(|c| c.solution.value).collect();
+            return Ok(Outputs::One(SymValue::matrix(n, 1, values).into_value()));
+        }
+        Err(e) => return Err(e.into()),
+    };
     if steps {
         let mut text = String::new();
         for s in &solution.steps {
