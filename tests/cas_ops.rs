@@ -277,3 +277,15 @@ fn parity_gives_one_form() {
         "sin(2*t)/2",
     );
 }
+
+#[test]
+fn multivariate_fractions_cancel_by_their_factors() {
+    let none = Assumptions::new();
+    let s = |v: &Expr| cas::simplify(v, &none);
+    // x^2 - y^2 = (x - y)(x + y).
+    check(s, "(x^2 - y^2)/(x - y)", "x + y");
+    check(s, "(x - y)/(x^2 - y^2)", "1/(x + y)");
+    // (x + y)^2/(x + y) = x + y.
+    check(s, "(x^2 + 2*x*y + y^2)/(x + y)", "x + y");
+    check(s, "(a*x + a*y)/(x + y)", "a");
+}

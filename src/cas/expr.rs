@@ -696,6 +696,21 @@ fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
     if n.bits() > 200 {
         return None;
     }
+    // Machine integers: the same trial division without allocating.
+    if let Some(m) = n.to_u64() {
+        let (mut inside, mut outside) = (m, 1u64);
+        let mut p = 2u64;
+        while p <= 10_000 && p.saturating_mul(p) <= inside {
+            if let Some(pq) = p.checked_pow(q) {
+                while inside % pq == 0 {
+                    inside /= pq;
+                    outside *= p;
+                }
+            }
+            p += 1;
+        }
+        return Some((BigInt::from(outside), BigInt::from(inside)));
+    }
     let mut inside = n.clone();
     let mut outside = BigInt::one();
     let mut p = BigInt::from(2);

@@ -114,5 +114,78 @@ pub fn cancel(e: &Expr) -> Option<Expr> {
         n = qn.to_expr(&x);
         d = qd.to_expr(&x);
     }
+    // Several symbols: try the factors of each side as exact divisors of
+    // the other ((x^2 - y^2)/(x - y) = x + y).
+    let (n, d) = cancel_factors(n, d);
+    let (d, n) = cancel_factors(d, n);
     Some(n.divide(&d))
+}
+
+/// The factors of `e` (a product's factors, or `e` itself) as (base, power).
+fn factor_powers(e: &Expr) -> Vec<(Expr, i64)> {
+    let factors = match e.node() {
+        Node::Mul(f) => f.clone(),
+        _ => vec![e.clone()],
+    };
+    factors
+        .iter()
+        .filter_map(|f| {
+            let (b, p) = f.split_power();
+            let k = p.as_number().and_then(Number::as_i64)?;
+            (k > 0 && matches!(b.node(), Node::Add(_))).then_some((b, k))
+        })
+        .collect()
+}
+
+/// Divide `top` by those factors of `bottom` that divide it exactly.
+fn cancel_factors(top: Expr, bottom: Expr) -> (Expr, Expr) {
+    let mut top = top;
+    let mut bottom = bottom;
+    // Only modest multivariate factors: single-symbol ones were cancelled
+    // by the gcd above, and trial division of big ones costs more than it
+    // finds.
+    if top.size() > 120 {
+        return (top, bottom);
+    }
+    for (base, power) in factor_powers(&bottom) {
+        if base.symbols().len() < 2 || base.size() > 30 {
+            continue;
+        }
+        for _ in 0..power.min(8) {
+            let Some(q) = base
+                .symbols()
+                .iter()
+                .find_map(|s| divide_exact(&top, &base, s))
+            else {
+                break;
+            };
+            top = q;
+            bottom = bottom.divide(&base);
+        }
+    }
+    (top, bottom)
+}
+
+/// `n / f` when `f` divides `n` exactly as polynomials in `s` (with
+/// coefficients in the other symbols), by long division.
+pub fn divide_exact(n: &Expr, f: &Expr, s: &str) -> Option<Expr> {
+    let cn = coefficients(&expand(n).ok()?, s).ok()?;
+    let cf = coefficients(&expand(f).ok()?, s).ok()?;
+    if cf.len() < 2 || cn.len() < cf.len() || cn.len() > 64 {
+        return None;
+    }
+    let lead = cf.last()?.clone();
+    let mut r = cn;
+    let mut q = vec![Expr::int(0); r.len() - cf.len() + 1];
+    for k in (0..q.len()).rev() {
+        let c = super::simplify::normal(&r[k + cf.len() - 1].divide(&lead));
+        for (j, fc) in cf.iter().enumerate() {
+            r[k + j] = super::simplify::normal(&r[k + j].minus(&c.times(fc)));
+        }
+        q[k] = c;
+    }
+    if !r.iter().all(Expr::is_zero) {
+        return None;
+    }
+    Some(super::poly::from_coefficients(&q, &Expr::sym(s)))
 }
