@@ -8,11 +8,9 @@
 
 use odelab::session::eval_to_string;
 
-fn check(src: &str, expected: &str) {
-    let (out, err) = eval_to_string(src);
-    assert_eq!(err, None, "unexpected error for {src:?}");
-    assert_eq!(out, expected, "output of {src:?}");
-}
+#[path = "support/session_check.rs"]
+mod session_check;
+use session_check::check;
 
 /// An error must happen, after `expected` was printed.
 fn check_fails(src: &str, expected: &str) {

@@ -3,22 +3,9 @@
 //! noted) and follow MATLAB's conventions for which value comes back;
 //! the text follows odelab's printer (`3/2*sin(4*t)`, textbook order).
 
-use odelab::session::eval_to_string;
-
-fn check(src: &str, expected: &str) {
-    let (out, err) = eval_to_string(src);
-    assert_eq!(err, None, "unexpected error for {src:?}");
-    assert_eq!(out, expected, "output of {src:?}");
-}
-
-fn check_error(src: &str, message: &str) {
-    let (_, err) = eval_to_string(src);
-    let err = err.unwrap_or_else(|| panic!("expected an error for {src:?}"));
-    assert!(
-        err.contains(message),
-        "error for {src:?} was {err:?}, wanted {message:?}"
-    );
-}
+#[path = "support/session_check.rs"]
+mod session_check;
+use session_check::{check, check_error};
 
 #[test]
 fn syms_creates_variables_and_functions() {

@@ -159,27 +159,9 @@ pub fn solve_family(
         }
     }
     let trial = Expr::add(parts);
-    let residual = cas::expand(&ode.apply(&trial).minus(&Expr::add(family.terms.clone())))?;
     // Like terms in t must cancel: one equation per distinct t-dependence.
-    let collected = match residual.node() {
-        Node::Add(v) => v.clone(),
-        _ => vec![residual.clone()],
-    };
-    let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
-    for term in collected {
-        let factors = match term.node() {
-            Node::Mul(f) => f.clone(),
-            _ => vec![term.clone()],
-        };
-        let (dep, free): (Vec<Expr>, Vec<Expr>) =
-            factors.into_iter().partition(|f| !f.free_of(&ode.var));
-        let key = Expr::mul(dep);
-        match groups.iter_mut().find(|(k, _)| *k == key) {
-            Some(g) => g.1.push(Expr::mul(free)),
-            None => groups.push((key, vec![Expr::mul(free)])),
-        }
-    }
-    let equations: Vec<Expr> = groups.into_iter().map(|(_, c)| Expr::add(c)).collect();
+    let residual = ode.apply(&trial).minus(&Expr::add(family.terms.clone()));
+    let equations = coefficient_equations(&residual, &ode.var)?;
     let names: Vec<&str> = unknowns.iter().map(String::as_str).collect();
     let values = cas::solve_linear(&equations, &names).map_err(|e| match e {
         cas::CasError::Singular(_) => OdeError::UnsupportedForcing {
@@ -189,4 +171,30 @@ pub fn solve_family(
     })?;
     let pairs: Vec<(&str, Expr)> = names.iter().copied().zip(values).collect();
     Ok((trial.clone(), cas::substitute(&trial, &pairs)))
+}
+
+/// One equation per distinct dependence on `var` in `residual` (expanded):
+/// the coefficients of independent functions of `var` must each vanish.
+pub(crate) fn coefficient_equations(residual: &Expr, var: &str) -> OdeResult<Vec<Expr>> {
+    let expanded = cas::expand(residual)?;
+    let terms = match expanded.node() {
+        Node::Add(v) => v.clone(),
+        _ if expanded.is_zero() => Vec::new(),
+        _ => vec![expanded.clone()],
+    };
+    let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
+    for term in terms {
+        let factors = match term.node() {
+            Node::Mul(f) => f.clone(),
+            _ => vec![term.clone()],
+        };
+        let (dep, free): (Vec<Expr>, Vec<Expr>) =
+            factors.into_iter().partition(|f| !f.free_of(var));
+        let key = Expr::mul(dep);
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some(g) => g.1.push(Expr::mul(free)),
+            None => groups.push((key, vec![Expr::mul(free)])),
+        }
+    }
+    Ok(groups.into_iter().map(|(_, c)| Expr::add(c)).collect())
 }

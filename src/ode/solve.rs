@@ -383,15 +383,13 @@ fn solve_case(p: &Problem, a: &Assumptions, forced: Option<(Sign, Expr)>) -> Ode
             constant_text.join(",\\ "),
         ));
         value = cas::substitute(&general, &pairs);
-        remaining.retain(|c| !chosen.iter().any(|(d, _)| d == c));
-        // Renumber the constants left: C1, C2, … in order.
-        let renamed: Vec<(&str, Expr)> = remaining
+        let (renamed, left) = renumber(&remaining, &chosen);
+        let pairs: Vec<(&str, Expr)> = renamed
             .iter()
-            .enumerate()
-            .map(|(k, c)| (c.as_str(), Expr::sym(&format!("C{}", k + 1))))
+            .map(|(c, e)| (c.as_str(), e.clone()))
             .collect();
-        value = cas::substitute(&value, &renamed);
-        remaining = (1..=remaining.len()).map(|k| format!("C{k}")).collect();
+        value = cas::substitute(&value, &pairs);
+        remaining = left;
     }
     let value = cas::simplify(&value, a);
     let _ = t;
@@ -436,6 +434,24 @@ fn solve_case(p: &Problem, a: &Assumptions, forced: Option<(Sign, Expr)>) -> Ode
 /// Values of some of the constants that satisfy the condition equations:
 /// all of them when there are as many conditions as constants, otherwise
 /// the first subset (in order) that the equations determine.
+/// The constants left once `chosen` are fixed, renumbered `C1, C2, …` in
+/// order: the renaming to apply, and the new names.
+pub(crate) fn renumber(
+    constants: &[String],
+    chosen: &[(String, Expr)],
+) -> (Vec<(String, Expr)>, Vec<String>) {
+    let left: Vec<&String> = constants
+        .iter()
+        .filter(|c| !chosen.iter().any(|(d, _)| d == *c))
+        .collect();
+    let renamed = left
+        .iter()
+        .enumerate()
+        .map(|(k, c)| ((*c).clone(), Expr::sym(&format!("C{}", k + 1))))
+        .collect();
+    (renamed, (1..=left.len()).map(|k| format!("C{k}")).collect())
+}
+
 pub(crate) fn choose_constants(
     equations: &[Expr],
     names: &[String],

@@ -11,13 +11,13 @@
 //! Owns: `SystemProblem`, `SystemSolution` and `dsolve_system`. It must
 //! not read text (see `input`).
 
-use crate::cas::{self, Assumptions, Expr, Func, Node};
+use crate::cas::{self, Assumptions, Expr, Func};
 
 use super::error::{OdeError, OdeResult};
 use super::homogeneous::{basis, roots_of, CharRoot, CHAR_VAR};
 use super::linear::extract_many;
-use super::particular::families;
-use super::solve::{choose_constants, vanishes, Step};
+use super::particular::{coefficient_equations, families};
+use super::solve::{choose_constants, renumber, vanishes, Step};
 
 /// Equations in several unknowns with their conditions.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,32 +89,6 @@ fn apply(coeffs: &[Expr], y: &Expr, var: &str) -> Expr {
         }
     }
     Expr::add(terms)
-}
-
-/// One equation per distinct dependence on `var` (the coefficients of
-/// the basis functions must vanish separately).
-fn coefficient_equations(residual: &Expr, var: &str) -> OdeResult<Vec<Expr>> {
-    let expanded = cas::expand(residual)?;
-    let terms = match expanded.node() {
-        Node::Add(v) => v.clone(),
-        _ if expanded.is_zero() => Vec::new(),
-        _ => vec![expanded.clone()],
-    };
-    let mut groups: Vec<(Expr, Vec<Expr>)> = Vec::new();
-    for term in terms {
-        let factors = match term.node() {
-            Node::Mul(f) => f.clone(),
-            _ => vec![term.clone()],
-        };
-        let (dep, free): (Vec<Expr>, Vec<Expr>) =
-            factors.into_iter().partition(|f| !f.free_of(var));
-        let key = Expr::mul(dep);
-        match groups.iter_mut().find(|(k, _)| *k == key) {
-            Some(g) => g.1.push(Expr::mul(free)),
-            None => groups.push((key, vec![Expr::mul(free)])),
-        }
-    }
-    Ok(groups.into_iter().map(|(_, c)| Expr::add(c)).collect())
 }
 
 /// Solve a system.
@@ -336,26 +310,29 @@ pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolu
         for v in values.iter_mut() {
             *v = cas::substitute(v, &pairs);
         }
-        remaining.retain(|c| !chosen.iter().any(|(d, _)| d == c));
-        let renamed: Vec<(&str, Expr)> = remaining
+        let (renamed, left) = renumber(&remaining, &chosen);
+        let pairs: Vec<(&str, Expr)> = renamed
             .iter()
-            .enumerate()
-            .map(|(k, c)| (c.as_str(), Expr::sym(&format!("C{}", k + 1))))
+            .map(|(c, e)| (c.as_str(), e.clone()))
             .collect();
         for v in values.iter_mut() {
-            *v = cas::substitute(v, &renamed);
+            *v = cas::substitute(v, &pairs);
         }
-        remaining = (1..=remaining.len()).map(|k| format!("C{k}")).collect();
+        remaining = left;
     }
     let values: Vec<Expr> = values.iter().map(|v| cas::simplify(v, a)).collect();
 
     // Verification.
+    let substituted = |e: &Expr| {
+        p.unknowns
+            .iter()
+            .zip(&values)
+            .fold(e.clone(), |acc, (u, v)| {
+                cas::substitute_function(&acc, u, &p.var, v)
+            })
+    };
     for (eq, name) in p.equations.iter().zip(&p.unknowns) {
-        let mut e = eq.clone();
-        for (u, v) in p.unknowns.iter().zip(&values) {
-            e = cas::substitute_function(&e, u, &p.var, v);
-        }
-        if !vanishes(&e, a) {
+        if !vanishes(&substituted(eq), a) {
             return Err(OdeError::VerificationFailed {
                 solution: values[0].clone(),
                 what: format!("the equation for {name}"),
@@ -363,11 +340,7 @@ pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolu
         }
     }
     for c in &p.conditions {
-        let mut e = c.clone();
-        for (u, v) in p.unknowns.iter().zip(&values) {
-            e = cas::substitute_function(&e, u, &p.var, v);
-        }
-        if !vanishes(&e, a) {
+        if !vanishes(&substituted(c), a) {
             return Err(OdeError::VerificationFailed {
                 solution: values[0].clone(),
                 what: format!("the condition {} = 0", cas::to_matlab(c)),
