@@ -124,41 +124,14 @@ pub fn solve_family(
     roots: &[CharRoot],
     family: &mut Family,
 ) -> OdeResult<(Expr, Expr)> {
-    let t = Expr::sym(&ode.var);
     family.resonance = multiplicity(roots, &family.rate, &family.frequency);
-    let growth = if family.rate.is_zero() {
-        Expr::int(1)
-    } else {
-        Expr::call(Func::Exp, vec![family.rate.times(&t)])
-    };
-    let trig = !family.frequency.is_zero();
-    let w = family.frequency.times(&t);
-    let mut unknowns: Vec<String> = Vec::new();
-    let mut parts = Vec::new();
-    for j in 0..=family.degree {
-        let power = Expr::pow(t.clone(), Expr::int(i64::from(j + family.resonance)));
-        let a = format!("odelab_A{j}");
-        let base = power.times(&growth);
-        if trig {
-            let b = format!("odelab_B{j}");
-            parts.push(
-                Expr::sym(&a)
-                    .times(&base)
-                    .times(&Expr::call(Func::Cos, vec![w.clone()])),
-            );
-            parts.push(
-                Expr::sym(&b)
-                    .times(&base)
-                    .times(&Expr::call(Func::Sin, vec![w.clone()])),
-            );
-            unknowns.push(a);
-            unknowns.push(b);
-        } else {
-            parts.push(Expr::sym(&a).times(&base));
-            unknowns.push(a);
-        }
-    }
-    let trial = Expr::add(parts);
+    let (trial, unknowns) = trial_terms(
+        &ode.var,
+        &family.rate,
+        &family.frequency,
+        family.resonance..=family.resonance + family.degree,
+        "odelab_",
+    );
     // Like terms in t must cancel: one equation per distinct t-dependence.
     let residual = ode.apply(&trial).minus(&Expr::add(family.terms.clone()));
     let equations = coefficient_equations(&residual, &ode.var)?;
@@ -197,4 +170,49 @@ pub(crate) fn coefficient_equations(residual: &Expr, var: &str) -> OdeResult<Vec
         }
     }
     Ok(groups.into_iter().map(|(_, c)| Expr::add(c)).collect())
+}
+
+/// `Σ_k (A_k cos(w t) + B_k sin(w t)) t^k e^(a t)` over the powers `k`
+/// (only the `A_k` terms when `w = 0`), with the unknown coefficients
+/// named `{prefix}A{k}`, `{prefix}B{k}`: the trial of undetermined
+/// coefficients, for one equation or one component of a system.
+pub(crate) fn trial_terms(
+    var: &str,
+    rate: &Expr,
+    frequency: &Expr,
+    powers: std::ops::RangeInclusive<u32>,
+    prefix: &str,
+) -> (Expr, Vec<String>) {
+    let t = Expr::sym(var);
+    let growth = if rate.is_zero() {
+        Expr::int(1)
+    } else {
+        Expr::call(Func::Exp, vec![rate.times(&t)])
+    };
+    let w = frequency.times(&t);
+    let mut names = Vec::new();
+    let mut parts = Vec::new();
+    for k in powers {
+        let base = Expr::pow(t.clone(), Expr::int(i64::from(k))).times(&growth);
+        let a = format!("{prefix}A{k}");
+        if frequency.is_zero() {
+            parts.push(Expr::sym(&a).times(&base));
+            names.push(a);
+        } else {
+            let b = format!("{prefix}B{k}");
+            parts.push(
+                Expr::sym(&a)
+                    .times(&base)
+                    .times(&Expr::call(Func::Cos, vec![w.clone()])),
+            );
+            parts.push(
+                Expr::sym(&b)
+                    .times(&base)
+                    .times(&Expr::call(Func::Sin, vec![w.clone()])),
+            );
+            names.push(a);
+            names.push(b);
+        }
+    }
+    (Expr::add(parts), names)
 }

@@ -11,12 +11,12 @@
 //! Owns: `SystemProblem`, `SystemSolution` and `dsolve_system`. It must
 //! not read text (see `input`).
 
-use crate::cas::{self, Assumptions, Expr, Func};
+use crate::cas::{self, Assumptions, Expr};
 
 use super::error::{OdeError, OdeResult};
 use super::homogeneous::{basis, roots_of, CharRoot, CHAR_VAR};
 use super::linear::extract_many;
-use super::particular::{coefficient_equations, families};
+use super::particular::{coefficient_equations, families, trial_terms};
 use super::solve::{choose_constants, renumber, vanishes, Step};
 
 /// Equations in several unknowns with their conditions.
@@ -189,7 +189,6 @@ pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolu
         .collect();
 
     // Particular part, one forcing family at a time.
-    let t = Expr::sym(&p.var);
     let mut fams: Vec<(Expr, Expr, u32)> = Vec::new();
     let mut per_equation = Vec::with_capacity(n);
     for f in &forcing {
@@ -213,39 +212,18 @@ pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolu
                     && cas::normal(&root.im.minus(&frequency)).is_zero()
             })
             .map_or(0, |root| root.multiplicity);
-        let growth = if rate.is_zero() {
-            Expr::int(1)
-        } else {
-            Expr::call(Func::Exp, vec![rate.times(&t)])
-        };
-        let w = frequency.times(&t);
         let mut trial_names = Vec::new();
         let trials: Vec<Expr> = (0..n)
             .map(|i| {
-                let mut parts = Vec::new();
-                for k in 0..=(degree + s) {
-                    let base = Expr::pow(t.clone(), Expr::int(i64::from(k))).times(&growth);
-                    let a = format!("odelab_p{i}_a{k}");
-                    if frequency.is_zero() {
-                        parts.push(Expr::sym(&a).times(&base));
-                        trial_names.push(a);
-                    } else {
-                        let b = format!("odelab_p{i}_b{k}");
-                        parts.push(
-                            Expr::sym(&a)
-                                .times(&base)
-                                .times(&Expr::call(Func::Cos, vec![w.clone()])),
-                        );
-                        parts.push(
-                            Expr::sym(&b)
-                                .times(&base)
-                                .times(&Expr::call(Func::Sin, vec![w.clone()])),
-                        );
-                        trial_names.push(a);
-                        trial_names.push(b);
-                    }
-                }
-                Expr::add(parts)
+                let (trial, names) = trial_terms(
+                    &p.var,
+                    &rate,
+                    &frequency,
+                    0..=(degree + s),
+                    &format!("odelab_p{i}_"),
+                );
+                trial_names.extend(names);
+                trial
             })
             .collect();
         let mut eqs = Vec::new();
