@@ -40,8 +40,7 @@ pub fn limit(e: &Expr, x: &str, point: &Point) -> CasResult<Expr> {
     let a = match point {
         Point::At(a) => a.clone(),
         Point::PlusInfinity | Point::MinusInfinity => {
-            return limit_at_infinity(e, x, matches!(point, Point::PlusInfinity))
-                .ok_or_else(|| unknown(Expr::sym("Inf")));
+            return limit_at_infinity(e, x).ok_or_else(|| unknown(Expr::sym("Inf")));
         }
     };
     let (mut n, mut d) = numer_denom(&normal(e));
@@ -63,9 +62,9 @@ pub fn limit(e: &Expr, x: &str, point: &Point) -> CasResult<Expr> {
     Err(unknown(a))
 }
 
-/// The limit at ±∞ of a rational function (a finite value only).
-fn limit_at_infinity(e: &Expr, x: &str, plus: bool) -> Option<Expr> {
-    let _ = plus;
+/// The limit at ±∞ of a rational function (a finite value only, the same
+/// at both ends).
+fn limit_at_infinity(e: &Expr, x: &str) -> Option<Expr> {
     let (n, d) = numer_denom(&normal(e));
     let cn = coefficients(&n, x).ok()?;
     let cd = coefficients(&d, x).ok()?;

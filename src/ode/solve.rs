@@ -213,7 +213,6 @@ fn solve_case(p: &Problem, a: &Assumptions, forced: Option<(Sign, Expr)>) -> Ode
     let ode = extract(&p.equation, &p.unknown, &p.var)?;
     let mut steps = vec![step_text("equation", ode.text(), ode.latex())];
     let n = ode.order();
-    let t = Expr::sym(&p.var);
 
     let chi = cas::substitute(&characteristic(&ode), &[(CHAR_VAR, Expr::sym("r"))]);
     steps.push(step_text(
@@ -392,7 +391,6 @@ fn solve_case(p: &Problem, a: &Assumptions, forced: Option<(Sign, Expr)>) -> Ode
         remaining = left;
     }
     let value = cas::simplify(&value, a);
-    let _ = t;
 
     // Verification by substitution, never skipped.
     let residual = restrict(&ode.apply(&value).minus(&ode.forcing));
@@ -465,13 +463,8 @@ pub(crate) fn choose_constants(
     for subset in subsets {
         let chosen: Vec<&str> = subset.iter().map(|&k| names[k].as_str()).collect();
         match cas::solve_linear(equations, &chosen) {
+            // The values may mention the constants left free; those remain.
             Ok(values) => {
-                // The other constants must not appear in the values.
-                let others: Vec<&String> = names
-                    .iter()
-                    .filter(|c| !chosen.contains(&c.as_str()))
-                    .collect();
-                let _ = others;
                 return Ok(chosen.iter().map(|c| c.to_string()).zip(values).collect());
             }
             Err(e) => last = Some(e),
