@@ -8,6 +8,7 @@
 //! and the input forms (`input`: legacy strings, prime notation). It must
 //! not know about the language's values or the terminal.
 
+pub mod answer;
 pub mod classify;
 pub mod error;
 pub mod homogeneous;
@@ -18,6 +19,7 @@ pub mod report;
 pub mod solve;
 pub mod system;
 
+pub use answer::{solve_parsed, Answer};
 pub use classify::{Classification, Regime};
 pub use error::{OdeError, OdeResult};
 pub use solve::{dsolve, dsolve_cases, Case, Problem, Solution, Step};

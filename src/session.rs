@@ -133,77 +133,37 @@ pub fn dsolve_command(
         (out, message)
     };
     let parsed = crate::ode::input::from_strings(&all).map_err(|e| fail(e.render(&all)))?;
-    let ([unknown], [equation]) = (parsed.unknowns.as_slice(), parsed.equations.as_slice()) else {
-        let problem = crate::ode::SystemProblem {
-            equations: parsed.equations.clone(),
-            unknowns: parsed.unknowns.clone(),
-            var: parsed.var.clone(),
-            conditions: parsed.conditions.clone(),
-        };
-        let solution = crate::ode::dsolve_system(&problem, &crate::cas::Assumptions::new())
-            .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
-        if json {
-            return Ok(format!(
-                "{}\n",
-                crate::ode::report::system_to_json(&solution)
-            ));
-        }
-        let mut out = String::new();
-        if steps {
-            for s in &solution.steps {
-                out.push_str(&format!("{}: {}\n", s.title, s.text));
-            }
-        }
-        for (name, value) in &solution.values {
-            out.push_str(&format!("{name} = {}\n", crate::cas::to_matlab(value)));
-        }
-        return Ok(out);
+    let answer = crate::ode::solve_parsed(&parsed, &crate::cas::Assumptions::new())
+        .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
+    if json {
+        return Ok(format!("{}\n", crate::ode::report::answer_to_json(&answer)));
+    }
+    let mut out = if steps {
+        answer.steps_text()
+    } else {
+        String::new()
     };
-    let problem = crate::ode::Problem {
-        equation: equation.clone(),
-        unknown: unknown.clone(),
-        var: parsed.var.clone(),
-        conditions: parsed.conditions.clone(),
-    };
-    let none = crate::cas::Assumptions::new();
-    let solution = match crate::ode::dsolve(&problem, &none) {
-        Ok(s) => s,
-        // The parameters decide the regime: every case, with its condition.
-        Err(crate::ode::OdeError::UndecidedSign { .. }) => {
-            let cases = crate::ode::dsolve_cases(&problem, &none)
-                .map_err(|e| fail(whole_argument(&e.to_string(), &all)))?;
-            if json {
-                return Ok(format!("{}\n", crate::ode::report::cases_to_json(&cases)));
-            }
-            let mut out = String::new();
-            for c in &cases {
+    let line =
+        |name: &str, value: &crate::cas::Expr| format!("{name} = {}", crate::cas::to_matlab(value));
+    match &answer {
+        crate::ode::Answer::One(s) => out.push_str(&format!("{}\n", line(&s.unknown, &s.value))),
+        crate::ode::Answer::Cases(cases) => {
+            for c in cases {
+                let s = &c.solution;
                 out.push_str(&format!(
-                    "{} = {}    if {}\n",
-                    c.solution.unknown,
-                    crate::cas::to_matlab(&c.solution.value),
+                    "{}    if {}\n",
+                    line(&s.unknown, &s.value),
                     c.condition
                 ));
             }
-            return Ok(out);
         }
-        Err(e) => return Err(fail(whole_argument(&e.to_string(), &all))),
-    };
-    Ok(if json {
-        format!("{}\n", crate::ode::report::to_json(&solution))
-    } else {
-        let mut out = String::new();
-        if steps {
-            for s in &solution.steps {
-                out.push_str(&format!("{}: {}\n", s.title, s.text));
+        crate::ode::Answer::System(s) => {
+            for (name, value) in &s.values {
+                out.push_str(&format!("{}\n", line(name, value)));
             }
         }
-        out.push_str(&format!(
-            "{} = {}\n",
-            solution.unknown,
-            crate::cas::to_matlab(&solution.value)
-        ));
-        out
-    })
+    }
+    Ok(out)
 }
 
 /// An error about the equation as a whole, with the caret under all of

@@ -7,6 +7,7 @@
 use crate::cas::{to_latex, to_matlab, Expr};
 use crate::diag::json_string;
 
+use super::answer::Answer;
 use super::homogeneous::characteristic;
 use super::solve::{Case, Solution, Step};
 use super::system::SystemSolution;
@@ -122,4 +123,13 @@ pub fn cases_to_json(cases: &[Case]) -> String {
         })
         .collect();
     format!("{{\"cases\":[{}]}}", items.join(","))
+}
+
+/// The JSON object for any answer.
+pub fn answer_to_json(a: &Answer) -> String {
+    match a {
+        Answer::One(s) => to_json(s),
+        Answer::Cases(c) => cases_to_json(c),
+        Answer::System(s) => system_to_json(s),
+    }
 }

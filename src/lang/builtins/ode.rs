@@ -49,52 +49,14 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
     } else {
         from_symbolic(&args)?
     };
-    let [unknown] = parsed.unknowns.as_slice() else {
-        let problem = ode::SystemProblem {
-            equations: parsed.equations.clone(),
-            unknowns: parsed.unknowns.clone(),
-            var: parsed.var.clone(),
-            conditions: parsed.conditions.clone(),
-        };
-        let solution = ode::dsolve_system(&problem, &ctx.assumptions)?;
-        if steps {
-            for s in &solution.steps {
-                ctx.print(&format!("{}: {}\n", s.title, s.text));
-            }
-        }
-        // [x, y] = dsolve(...) gives each; one output is a struct, as in MATLAB.
-        if nargout > 1 {
-            return Ok(Outputs::Many(
-                solution
-                    .values
-                    .into_iter()
-                    .map(|(_, v)| SymValue::scalar(v).into_value())
-                    .collect(),
-            ));
-        }
-        let mut s = super::super::value::Struct::new();
-        for (name, v) in solution.values {
-            s.set(&name, SymValue::scalar(v).into_value());
-        }
-        return Ok(Outputs::One(Value::Struct(std::rc::Rc::new(s))));
-    };
-    let [equation] = parsed.equations.as_slice() else {
-        return Err(invalid(
-            "dsolve: give one differential equation for one unknown",
-        ));
-    };
-    let problem = ode::Problem {
-        equation: equation.clone(),
-        unknown: unknown.clone(),
-        var: parsed.var.clone(),
-        conditions: parsed.conditions.clone(),
-    };
-    let solution = match ode::dsolve(&problem, &ctx.assumptions) {
-        Ok(s) => s,
-        Err(ode::OdeError::UndecidedSign { .. }) => {
-            // The parameters decide the regime: one row per case, and a
-            // warning that says which is which (never a silent choice).
-            let cases = ode::dsolve_cases(&problem, &ctx.assumptions)?;
+    let answer = ode::solve_parsed(&parsed, &ctx.assumptions)?;
+    if steps {
+        ctx.print(&answer.steps_text());
+    }
+    Ok(match answer {
+        ode::Answer::One(s) => Outputs::One(SymValue::scalar(s.value).into_value()),
+        ode::Answer::Cases(cases) => {
+            // One row per case, and a warning that says which is which.
             let conditions: Vec<String> = cases
                 .iter()
                 .enumerate()
@@ -106,18 +68,23 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
             ));
             let n = cases.len();
             let values = cases.into_iter().map(|c| c.solution.value).collect();
-            return Ok(Outputs::One(SymValue::matrix(n, 1, values).into_value()));
+            Outputs::One(SymValue::matrix(n, 1, values).into_value())
         }
-        Err(e) => return Err(e.into()),
-    };
-    if steps {
-        let mut text = String::new();
-        for s in &solution.steps {
-            text.push_str(&format!("{}: {}\n", s.title, s.text));
+        // [x, y] = dsolve(...) gives each; one output is a struct, as in MATLAB.
+        ode::Answer::System(s) if nargout > 1 => Outputs::Many(
+            s.values
+                .into_iter()
+                .map(|(_, v)| SymValue::scalar(v).into_value())
+                .collect(),
+        ),
+        ode::Answer::System(s) => {
+            let mut fields = super::super::value::Struct::new();
+            for (name, v) in s.values {
+                fields.set(&name, SymValue::scalar(v).into_value());
+            }
+            Outputs::One(Value::Struct(std::rc::Rc::new(fields)))
         }
-        ctx.print(&text);
-    }
-    Ok(Outputs::One(SymValue::scalar(solution.value).into_value()))
+    })
 }
 
 /// Equations and conditions given as symbolic values.
@@ -126,14 +93,11 @@ fn from_symbolic(args: &[Value]) -> EvalResult<input::Parsed> {
     let mut conditions = Vec::new();
     for (k, a) in args.iter().enumerate() {
         let s = to_sym(a)?;
-        for e in s.as_zeros() {
-            let mut names = Vec::new();
-            linear::unknowns_in(&e, &mut names);
-            if k == 0 {
-                equations.push(e);
-            } else {
-                conditions.push(e);
-            }
+        // The first argument holds the equations, the rest conditions.
+        if k == 0 {
+            equations.extend(s.as_zeros());
+        } else {
+            conditions.extend(s.as_zeros());
         }
     }
     let mut unknowns = Vec::new();
