@@ -125,6 +125,20 @@ impl SymValue {
         self.vars.as_deref()
     }
 
+    /// The symbols in every element (both sides of relations), sorted,
+    /// without repeats.
+    pub fn symbols(&self) -> Vec<Rc<str>> {
+        let mut names: Vec<Rc<str>> = self
+            .data
+            .iter()
+            .chain(self.rhs.iter().flatten())
+            .flat_map(Expr::symbols)
+            .collect();
+        names.sort();
+        names.dedup();
+        names
+    }
+
     /// The single element of a 1×1 value.
     pub fn as_scalar(&self) -> Option<&Expr> {
         match self.data.as_slice() {

@@ -210,13 +210,7 @@ fn default_var(s: &SymValue) -> Option<String> {
     if let Some(v) = s.vars().and_then(|v| v.first()) {
         return Some(v.to_string());
     }
-    let mut names: Vec<Rc<str>> = s.elements().iter().flat_map(Expr::symbols).collect();
-    if let Some(r) = s.rhs() {
-        names.extend(r.iter().flat_map(Expr::symbols));
-    }
-    names.sort();
-    names.dedup();
-    ranked_by_closeness(names)
+    ranked_by_closeness(s.symbols())
         .into_iter()
         .next()
         .map(|n| n.to_string())
@@ -538,10 +532,7 @@ fn solve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
     }
     let zeros = eqs.as_zeros();
     if vars.is_empty() {
-        let mut names: Vec<Rc<str>> = zeros.iter().flat_map(Expr::symbols).collect();
-        names.sort();
-        names.dedup();
-        let ranked = ranked_by_closeness(names);
+        let ranked = ranked_by_closeness(eqs.symbols());
         let n = zeros.len().min(ranked.len());
         let mut chosen: Vec<Rc<str>> = ranked.into_iter().take(n.max(1)).collect();
         chosen.sort();
@@ -831,12 +822,7 @@ fn is_always(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 
 fn symvar(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let s = to_sym(&args[0])?;
-    let mut names: Vec<Rc<str>> = s.elements().iter().flat_map(Expr::symbols).collect();
-    if let Some(r) = s.rhs() {
-        names.extend(r.iter().flat_map(Expr::symbols));
-    }
-    names.sort();
-    names.dedup();
+    let mut names = s.symbols();
     if let Some(n) = args.get(1) {
         let n = n.to_usize("symvar count")?;
         names = ranked_by_closeness(names).into_iter().take(n).collect();
@@ -1107,12 +1093,7 @@ fn matlab_function(interp: &mut Interp, args: Vec<Value>, _: usize) -> EvalResul
     }
     let vars = match vars {
         Some(v) => v,
-        None => {
-            let mut names: Vec<Rc<str>> = f.elements().iter().flat_map(Expr::symbols).collect();
-            names.sort();
-            names.dedup();
-            names.iter().map(|n| n.to_string()).collect()
-        }
+        None => f.symbols().iter().map(|n| n.to_string()).collect(),
     };
     for e in f.elements() {
         if let Some(missing) = e
