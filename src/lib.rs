@@ -20,6 +20,9 @@
 //! - [`analysis`]: modal analysis, FRFs, equations of motion, transfer
 //!   functions, over the algebra and the numerics; knows nothing of the
 //!   language.
+//! - [`plot`]: figures as data, rendered to SVG/PNG (plotters, embedded
+//!   font) and braille. Architecture invariant: knows nothing of the
+//!   language.
 //! - [`lang`]: values, compiler, interpreter, builtins. Architecture
 //!   invariant: names are resolved to slots once, before running; nothing a
 //!   user types may panic — errors are values with spans.
@@ -39,5 +42,6 @@ pub mod grade;
 pub mod lang;
 pub mod numeric;
 pub mod ode;
+pub mod plot;
 pub mod session;
 pub mod syntax;

@@ -63,6 +63,8 @@ pub struct Ctx {
     pub warnings_raised: u64,
     /// What is assumed of symbols (`syms m positive`, `assume(c >= 0)`).
     pub assumptions: crate::cas::Assumptions,
+    /// The figures `plot`, `subplot`, `title`, ... build.
+    pub figures: crate::plot::Figures,
 }
 
 impl Ctx {
@@ -134,6 +136,7 @@ impl Interp {
                 warnings_off: false,
                 warnings_raised: 0,
                 assumptions: crate::cas::Assumptions::new(),
+                figures: crate::plot::Figures::default(),
             },
             scope: Scope::default(),
             workspace: Vec::new(),
