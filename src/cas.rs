@@ -39,7 +39,7 @@ pub use expand::expand;
 pub use expr::{Constant, Expr, Func, Node};
 pub use factor::{collect, factor, factor_list};
 pub use latex::to_latex;
-pub use limit::{limit, Point};
+pub use limit::{limit, limit_under, Point};
 pub use lower::{lower, lower_with, Hook, LowerError};
 pub use number::Number;
 pub use pretty::to_pretty;

@@ -86,6 +86,26 @@ fn calculus() {
     check("syms x\nlimit((x^2-1)/(x-1), x, 1)", "ans = 2\n");
     check("syms x\nlimit(sin(x)/x, x, 0)", "ans = 1\n");
     check("syms x\nlimit(1/x, x, Inf)", "ans = 0\n");
+    // (1/m)^(1/2) = m^(-1/2) only for m > 0 (m = -1: sqrt(-1) = i but
+    // 1/sqrt(-1) = -i), so the rewrite waits for the assumption.
+    check(
+        "syms k m positive\nsimplify(sqrt(k/m) - sqrt(k)/sqrt(m))",
+        "ans = 0\n",
+    );
+    check(
+        "syms m\nsimplify(sqrt(1/m) - 1/sqrt(m))",
+        "ans = sqrt(1/m) - 1/sqrt(m)\n",
+    );
+    // The resonant limit as w -> sqrt(k/m), written as the course writes
+    // it: by l'Hopital on F*(cos(w*t) - cos(wn*t))/(k - m*w^2) with
+    // wn = sqrt(k/m), the limit is F*t*sin(wn*t)/(2*m*wn) =
+    // F/(2*sqrt(k*m))*t*sin(sqrt(k/m)*t).
+    check(
+        "syms t w\nsyms m k F positive\n\
+         y = F*(cos(w*t) - cos(sqrt(k)*t/sqrt(m)))/(k - m*w^2);\n\
+         simplify(limit(y, w, sqrt(k/m)) - F/(2*sqrt(k*m))*t*sin(sqrt(k/m)*t))",
+        "ans = 0\n",
+    );
     check("syms x\ntaylor(sin(x))", "ans = x^5/120 - x^3/6 + x\n");
     check(
         "syms x\ntaylor(exp(x), x, 'Order', 3)",

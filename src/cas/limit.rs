@@ -4,16 +4,21 @@
 //! for the resonant limit ω → ωn of the forced oscillator's answer; limits
 //! at ±∞ of rational functions by comparing degrees.
 //!
+//! Under assumptions (`syms k m positive`) the point and the zero tests
+//! are simplified with them, so `w -> sqrt(k/m)` meets the solver's
+//! `sqrt(k)/sqrt(m)`.
+//!
 //! Owns: `limit`. It must not guess: an indeterminate form it cannot
 //! resolve is an error.
 
+use super::assume::Assumptions;
 use super::check::check;
 use super::diff::differentiate;
 use super::error::{CasError, CasResult};
 use super::expr::Expr;
 use super::poly::coefficients;
 use super::rational::numer_denom;
-use super::simplify::normal;
+use super::simplify::{normal, simplify};
 use super::subs::substitute;
 
 /// Rounds of l'Hôpital's rule before giving up.
@@ -32,13 +37,23 @@ pub enum Point {
 
 /// The limit of `e` as `x` → `point`.
 pub fn limit(e: &Expr, x: &str, point: &Point) -> CasResult<Expr> {
+    limit_under(e, x, point, &Assumptions::new())
+}
+
+/// Zero in the cheap form, or once simplified under the assumptions.
+fn vanishes(v: &Expr, assumptions: &Assumptions) -> bool {
+    v.is_zero() || simplify(v, assumptions).is_zero()
+}
+
+/// The limit of `e` as `x` → `point`, under what is assumed of the symbols.
+pub fn limit_under(e: &Expr, x: &str, point: &Point, assumptions: &Assumptions) -> CasResult<Expr> {
     let unknown = |p: Expr| CasError::LimitUnknown {
         expr: e.clone(),
         var: x.to_string(),
         point: p,
     };
     let a = match point {
-        Point::At(a) => a.clone(),
+        Point::At(a) => simplify(a, assumptions),
         Point::PlusInfinity | Point::MinusInfinity => {
             return limit_at_infinity(e, x).ok_or_else(|| unknown(Expr::sym("Inf")));
         }
@@ -47,12 +62,12 @@ pub fn limit(e: &Expr, x: &str, point: &Point) -> CasResult<Expr> {
     for _ in 0..=MAX_ROUNDS {
         let nv = normal(&substitute(&n, &[(x, a.clone())]));
         let dv = normal(&substitute(&d, &[(x, a.clone())]));
-        if !dv.is_zero() {
+        if !vanishes(&dv, assumptions) {
             let v = normal(&nv.divide(&dv));
             check(&v)?;
             return Ok(v);
         }
-        if !nv.is_zero() {
+        if !vanishes(&nv, assumptions) {
             // c/0: infinite or no limit; odelab has no infinity in Expr.
             return Err(unknown(a));
         }

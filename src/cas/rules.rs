@@ -33,4 +33,5 @@ pub const RULES: &[Rule] = &[
     sign::ABS,
     sign::SIGN,
     sign::SPLIT_ROOT,
+    sign::POWER_OF_POWER,
 ];

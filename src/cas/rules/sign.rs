@@ -25,6 +25,13 @@ pub const SPLIT_ROOT: Rule = Rule {
     apply: split_root,
 };
 
+/// `(b^a)^r = b^(a*r)` for `b > 0` and real numbers `a`, `r`
+pub const POWER_OF_POWER: Rule = Rule {
+    name: "power of a power of a positive",
+    rewrite: "(b^a)^r = b^(a*r) when b > 0",
+    apply: power_of_power,
+};
+
 fn argument(e: &Expr, f: Func) -> Option<&Expr> {
     match e.node() {
         Node::Call(g, a) if *g == f && a.len() == 1 => Some(&a[0]),
@@ -73,4 +80,22 @@ fn split_root(e: &Expr, a: &Assumptions) -> Option<Expr> {
             .map(|f| Expr::pow(f.clone(), p.clone()))
             .collect(),
     ))
+}
+
+fn power_of_power(e: &Expr, a: &Assumptions) -> Option<Expr> {
+    let Node::Pow(inner, r) = e.node() else {
+        return None;
+    };
+    let Node::Pow(b, p) = inner.node() else {
+        return None;
+    };
+    // Exponents are numbers (real in odelab); a numeric base is the
+    // constructor's business.
+    if r.as_number().is_none() || p.as_number().is_none() || b.as_number().is_some() {
+        return None;
+    }
+    if !a.sign_of(b).is_positive() {
+        return None;
+    }
+    Some(Expr::pow(b.clone(), p.times(r)))
 }

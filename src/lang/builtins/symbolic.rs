@@ -617,7 +617,7 @@ fn point_of(v: &Value) -> EvalResult<Point> {
     Ok(Point::At(scalar_arg(v, "limit")?))
 }
 
-fn limit(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+fn limit(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let f = to_sym(&args[0])?;
     let rest: Vec<&Value> = args[1..]
         .iter()
@@ -633,7 +633,8 @@ fn limit(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let Some(var) = var else {
         return sym_value(f);
     };
-    sym_value(f.map(&mut |e| Ok(cas::limit(e, &var, &point)?))?)
+    let a = ctx.assumptions.clone();
+    sym_value(f.map(&mut |e| Ok(cas::limit_under(e, &var, &point, &a)?))?)
 }
 
 fn taylor(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
