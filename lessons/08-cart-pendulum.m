@@ -4,8 +4,8 @@
 % hangs from the cart. Coordinates: the cart position x(t) and the
 % pendulum angle th(t) from the vertical. The course's numbers:
 % M = 10 kg, m = 2 kg, k = 40 N/m, C = 2 N s/m, g = 9.81 m/s^2, l = 0.5 m.
-% (The course's code types the length as I = 0.5 -- capital i -- and then
-% uses l, which is undefined there.)
+% (The course's code declares the length as I = 0.5 -- capital i -- but
+% writes l in some of its formulas, where l is undefined.)
 Mc = 10; mp = 2; kc = 40; Cc = 2; gc = 9.81; lc = 0.5;
 
 %% Equations of motion by Lagrange's method
