@@ -7,6 +7,7 @@
 //! language's values, spans or the terminal; the builtins in `lang` adapt
 //! values to these functions and these functions' errors to messages.
 
+pub mod crosscheck;
 pub mod eom;
 pub mod frf;
 pub mod lti;

@@ -221,7 +221,134 @@ fn scripts(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     Ok(out)
 }
 
-fn run_paths(paths: &[PathBuf], _out: &Path) -> u8 {
+/// Write every figure a lesson drew as `<lesson>-fig<N>.svg` and `.png`
+/// in `out`; returns how many files were written.
+fn write_figures(interp: &Interp, lesson: &Path, out: &Path) -> Result<usize, String> {
+    let figures = interp.ctx.figures.open();
+    if figures.iter().all(|f| f.is_blank()) {
+        return Ok(0);
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let stem = lesson
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "script".into());
+    let mut written = 0;
+    for fig in figures.iter().filter(|f| !f.is_blank()) {
+        for format in [odelab::plot::Format::Svg, odelab::plot::Format::Png] {
+            let name = format!("{stem}-fig{}.{}", fig.number, format.extension());
+            odelab::plot::save(fig, &out.join(name), Some(format)).map_err(|e| e.to_string())?;
+            written += 1;
+        }
+    }
+    Ok(written)
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| p.display().to_string())
+}
+
+type CheckRow = (
+    String,
+    usize,
+    Result<odelab::analysis::crosscheck::CrossCheck, odelab::analysis::crosscheck::Skip>,
+);
+
+/// The table `odelab run` ends with: every `dsolve` answer with
+/// conditions, integrated by ode45 and compared; and how many failed.
+fn crosscheck_table(rows: &[CheckRow]) -> (String, usize) {
+    use odelab::lang::printf::c_general;
+    let mut cells: Vec<[String; 6]> = vec![[
+        "lesson".into(),
+        "line".into(),
+        "ODE".into(),
+        "span".into(),
+        "max |analytic - ode45|".into(),
+        "result".into(),
+    ]];
+    let mut failures = 0;
+    for (lesson, line, result) in rows {
+        let row = match result {
+            Ok(c) => {
+                if !c.passed {
+                    failures += 1;
+                }
+                [
+                    lesson.clone(),
+                    line.to_string(),
+                    c.ode.clone(),
+                    format!(
+                        "[{}, {}]",
+                        c_general(c.span.0, 4, false),
+                        c_general(c.span.1, 4, false)
+                    ),
+                    format!("{:.0e}", c.max_error),
+                    if c.passed {
+                        "pass".into()
+                    } else {
+                        "FAIL".into()
+                    },
+                ]
+            }
+            Err(skip) => [
+                lesson.clone(),
+                line.to_string(),
+                String::new(),
+                String::new(),
+                String::new(),
+                format!("not checked: {skip}"),
+            ],
+        };
+        cells.push(row);
+    }
+    let widths: Vec<usize> = (0..6)
+        .map(|k| {
+            cells
+                .iter()
+                .map(|r| r[k].chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = format!(
+        "\nCross-checks: each dsolve answer with conditions, integrated by ode45 (RelTol 1e-10, AbsTol 1e-12) from its own initial values; pass when the gap is below {:.0e} of the solution's size\n",
+        odelab::analysis::crosscheck::TOLERANCE
+    );
+    for (k, r) in cells.iter().enumerate() {
+        let line: Vec<String> = r
+            .iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(j, (c, w))| {
+                if j == 1 {
+                    format!("{c:>w$}")
+                } else {
+                    format!("{c:<w$}")
+                }
+            })
+            .collect();
+        out.push_str(line.join("  ").trim_end());
+        out.push('\n');
+        if k == 0 {
+            let rule: Vec<String> = widths.iter().map(|w| "-".repeat(*w)).collect();
+            out.push_str(&rule.join("  "));
+            out.push('\n');
+        }
+    }
+    let passed = rows
+        .iter()
+        .filter(|r| matches!(&r.2, Ok(c) if c.passed))
+        .count();
+    out.push_str(&format!(
+        "{passed} passed, {failures} failed, {} not checked\n",
+        rows.len() - passed - failures
+    ));
+    (out, failures)
+}
+
+fn run_paths(paths: &[PathBuf], out: &Path) -> u8 {
     let files = match scripts(paths) {
         Ok(f) => f,
         Err(e) => {
@@ -230,6 +357,8 @@ fn run_paths(paths: &[PathBuf], _out: &Path) -> u8 {
         }
     };
     let mut failed = Vec::new();
+    let mut figure_files = 0;
+    let mut checks = Vec::new();
     for file in &files {
         let name = file.display().to_string();
         let src = match std::fs::read_to_string(file) {
@@ -241,12 +370,41 @@ fn run_paths(paths: &[PathBuf], _out: &Path) -> u8 {
             }
         };
         let mut interp = stdout_interp();
+        interp.ctx.crosschecks = Some(Vec::new());
         if let Err(report) = session::run_and_render(&mut interp, &src, &name) {
             let _ = interp.ctx.out.flush();
             eprint!("{report}");
-            failed.push(name);
+            failed.push(name.clone());
         }
         let _ = interp.ctx.out.flush();
+        let lines = odelab::syntax::LineIndex::new(&src);
+        for record in interp.ctx.crosschecks.take().unwrap_or_default() {
+            let line = record
+                .span
+                .map_or(0, |s| lines.line_col(s.start as usize).0);
+            checks.push((file_name(file), line, record.result));
+        }
+        match write_figures(&interp, file, out) {
+            Ok(n) => figure_files += n,
+            Err(e) => {
+                eprintln!("odelab: {name}: {e}");
+                if !failed.contains(&name) {
+                    failed.push(name);
+                }
+            }
+        }
+    }
+    if figure_files > 0 {
+        eprintln!("odelab: {figure_files} figure files in {}", out.display());
+    }
+    if !checks.is_empty() {
+        let (table, failures) = crosscheck_table(&checks);
+        print!("{table}");
+        let _ = std::io::stdout().flush();
+        if failures > 0 {
+            eprintln!("odelab: {failures} cross-checks failed");
+            failed.push(format!("{failures} cross-checks"));
+        }
     }
     if failed.is_empty() {
         EXIT_OK

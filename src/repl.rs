@@ -88,6 +88,20 @@ fn history_path() -> Option<std::path::PathBuf> {
 }
 
 /// Run the REPL until end of input; returns the exit code.
+/// After a command that changed a figure: its braille sketch, in colour
+/// unless `NO_COLOR` is set.
+fn show_figure(interp: &mut Interp) {
+    if !interp.ctx.figures.take_changed() {
+        return;
+    }
+    if let Some(fig) = interp.ctx.figures.peek_current() {
+        if !fig.is_blank() {
+            let color = std::env::var_os("NO_COLOR").is_none();
+            print!("{}", odelab::plot::braille::render(fig, color));
+        }
+    }
+}
+
 pub fn run() -> u8 {
     let variables = Rc::new(RefCell::new(Vec::new()));
     let mut editor: Editor<Completion, rustyline::history::DefaultHistory> = match Editor::new() {
@@ -128,6 +142,7 @@ pub fn run() -> u8 {
                     eprint!("{}", diag::render(&e, &src, "<repl>"));
                 }
                 let _ = interp.ctx.out.flush();
+                show_figure(&mut interp);
                 *variables.borrow_mut() = interp.variable_names();
             }
             Err(ReadlineError::Interrupted) => {

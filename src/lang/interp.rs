@@ -65,6 +65,20 @@ pub struct Ctx {
     pub assumptions: crate::cas::Assumptions,
     /// The figures `plot`, `subplot`, `title`, ... build.
     pub figures: crate::plot::Figures,
+    /// When set (by `odelab run`), every `dsolve` answer with conditions
+    /// is cross-checked against ode45 and recorded here.
+    pub crosschecks: Option<Vec<CrossRecord>>,
+    /// The statement being run (for the cross-check table's line numbers).
+    pub statement: Option<crate::syntax::Span>,
+}
+
+/// One cross-check of a `dsolve` answer, and where it was asked for.
+#[derive(Debug, Clone)]
+pub struct CrossRecord {
+    /// The statement that called `dsolve`.
+    pub span: Option<crate::syntax::Span>,
+    /// The comparison, or why none was made.
+    pub result: Result<crate::analysis::crosscheck::CrossCheck, crate::analysis::crosscheck::Skip>,
 }
 
 impl Ctx {
@@ -137,6 +151,8 @@ impl Interp {
                 warnings_raised: 0,
                 assumptions: crate::cas::Assumptions::new(),
                 figures: crate::plot::Figures::default(),
+                crosschecks: None,
+                statement: None,
             },
             scope: Scope::default(),
             workspace: Vec::new(),
@@ -349,6 +365,7 @@ impl Interp {
                 print,
                 span,
             } => {
+                self.ctx.statement = Some(*span);
                 if let Some(n) = name {
                     let v = self.eval(frame, node)?;
                     if *print {
@@ -389,6 +406,7 @@ impl Interp {
                 {
                     self.delete(frame, target).map_err(|e| e.at(*span))?;
                 } else {
+                    self.ctx.statement = Some(*span);
                     let v = self.eval(frame, value)?;
                     // A scalar computed the general way (`h*feval(f, t, y)`)
                     // can still be stored in place.
@@ -414,6 +432,7 @@ impl Interp {
                 print,
                 span,
             } => {
+                self.ctx.statement = Some(*span);
                 let outs = self
                     .eval_multi(frame, value, targets.len())
                     .map_err(|e| e.at(*span))?

@@ -247,6 +247,7 @@ fn symbol(name: &str) -> Option<&'static str> {
         "Omega" => "Ω",
         "circ" | "degree" => "°",
         "cdot" => "·",
+        "surd" => "√",
         "times" => "×",
         "div" => "÷",
         "pm" => "±",

@@ -17,6 +17,7 @@ use super::{pure, Builtin, Outputs, VARIADIC};
 
 #[rustfmt::skip]
 pub const BUILTINS: &[Builtin] = &[
+    pure("crosscheck", 2, 3, "crosscheck(sol, 'D2x + 16*x = 0'[, [t0 tf]]): integrate the ODE with ode45 (RelTol 1e-10) from the solution's own initial values and compare; prints the comparison\n  r = crosscheck(...) returns passed, max_error, scale, span, ode, steps", crosscheck),
     pure("dsolve", 1, VARIADIC, "dsolve('D2x + 16*x = 0', 'x(0) = 0', 'Dx(0) = 6'): closed-form solution of a linear constant-coefficient ODE; also dsolve(eq, conds) with syms x(t), and 'Steps', true", dsolve),
 ];
 
@@ -50,6 +51,9 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
         from_symbolic(&args)?
     };
     let answer = ode::solve_parsed(&parsed, &ctx.assumptions)?;
+    if let (Some(_), ode::Answer::One(s)) = (&ctx.crosschecks, &answer) {
+        record_crosscheck(ctx, s, &parsed.conditions);
+    }
     if steps {
         ctx.print(&answer.steps_text());
     }
@@ -85,6 +89,109 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
             Outputs::One(Value::Struct(std::rc::Rc::new(fields)))
         }
     })
+}
+
+/// The point the conditions are given at (the first, for a boundary-value
+/// problem): where the cross-check starts.
+fn condition_point(conditions: &[Expr], unknown: &str) -> Option<f64> {
+    fn find(e: &Expr, unknown: &str) -> Option<f64> {
+        if let crate::cas::Node::Fun(f, _, arg) = e.node() {
+            if &**f == unknown {
+                return arg.eval_f64(&|_| None);
+            }
+        }
+        e.children().iter().find_map(|c| find(c, unknown))
+    }
+    conditions.iter().find_map(|c| find(c, unknown))
+}
+
+/// Under `odelab run`: cross-check an answer that has conditions (and so
+/// no arbitrary constants to speak of) against ode45.
+fn record_crosscheck(ctx: &mut Ctx, s: &ode::Solution, conditions: &[Expr]) {
+    let Some(t0) = condition_point(conditions, &s.unknown) else {
+        return;
+    };
+    let result = crate::analysis::crosscheck::check(&s.value, &s.ode, t0, None);
+    let span = ctx.statement;
+    if let Some(log) = ctx.crosschecks.as_mut() {
+        log.push(super::super::interp::CrossRecord { span, result });
+    }
+}
+
+/// `crosscheck(sol, ode[, [t0 tf]])`: integrate `ode` with ode45 from the
+/// solution's own initial values and compare.
+fn crosscheck(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+    let value = match &args[0] {
+        v if v.is_string() => {
+            let text = v.to_str("crosscheck's solution")?;
+            let e = crate::syntax::parse_expression_at(&text, 0).map_err(|e| {
+                invalid(format!(
+                    "crosscheck: cannot read the solution: {}",
+                    e.message
+                ))
+            })?;
+            crate::cas::lower(&e).map_err(|e| invalid(format!("crosscheck: {e}")))?
+        }
+        v => to_sym(v)?
+            .as_scalar()
+            .cloned()
+            .ok_or_else(|| invalid("crosscheck: give one solution (a 1-by-1 sym)"))?,
+    };
+    let parsed = if args[1].is_string() {
+        let text = args[1].to_str("crosscheck's ODE")?;
+        input::from_strings(std::slice::from_ref(&text)).map_err(|e| {
+            let rendered = e.render(std::slice::from_ref(&text));
+            invalid(format!(
+                "crosscheck: {}",
+                rendered.trim_end().trim_start_matches("error: ")
+            ))
+        })?
+    } else {
+        from_symbolic(&args[1..2])?
+    };
+    let ([unknown], [equation]) = (parsed.unknowns.as_slice(), parsed.equations.as_slice()) else {
+        return Err(invalid("crosscheck: give one ODE for one unknown"));
+    };
+    // A solution written with the unknown's name for the variable (x(t)).
+    let ode = linear::extract(equation, unknown, &parsed.var)
+        .map_err(|e| invalid(format!("crosscheck: {e}")))?;
+    let span = match args.get(2) {
+        Some(v) => {
+            let r = v.to_f64_vec("crosscheck's span")?;
+            match r.as_slice() {
+                [a, b] if a.is_finite() && b.is_finite() && a != b => Some((*a, *b)),
+                _ => return Err(invalid("crosscheck: the span is [t0 tf] with t0 != tf")),
+            }
+        }
+        None => None,
+    };
+    let t0 = span.map_or(0.0, |s| s.0);
+    let c = crate::analysis::crosscheck::check(&value, &ode, t0, span)
+        .map_err(|e| invalid(format!("crosscheck: {e}")))?;
+    if nargout == 0 {
+        ctx.print(&format!("crosscheck: {}\n", crosscheck_line(&c)));
+        return Ok(Outputs::None);
+    }
+    let mut fields = super::super::value::Struct::new();
+    fields.set("passed", Value::Bool(c.passed));
+    fields.set("max_error", Value::Num(c.max_error));
+    fields.set("scale", Value::Num(c.scale));
+    fields.set("span", Value::row(vec![c.span.0, c.span.1]));
+    fields.set("ode", Value::str(&c.ode));
+    fields.set("steps", Value::Num(c.steps as f64));
+    Ok(Value::Struct(std::rc::Rc::new(fields)).into())
+}
+
+/// One line: what was compared and how it came out.
+pub(crate) fn crosscheck_line(c: &crate::analysis::crosscheck::CrossCheck) -> String {
+    format!(
+        "{} on [{}, {}]: max |analytic - numeric| = {:.1e} ({})",
+        c.ode,
+        crate::lang::printf::c_general(c.span.0, 4, false),
+        crate::lang::printf::c_general(c.span.1, 4, false),
+        c.max_error,
+        if c.passed { "pass" } else { "FAIL" }
+    )
 }
 
 /// Equations and conditions given as symbolic values.

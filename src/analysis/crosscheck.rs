@@ -1,0 +1,307 @@
+//! Cross-checking a closed-form answer against the adaptive Runge–Kutta
+//! integrator: the design card's promise that every `dsolve` answer in a
+//! lesson is confirmed by a second, independent method.
+//!
+//! Owns: the check itself. Given a linear constant-coefficient ODE
+//! `a_n y⁽ⁿ⁾ + … + a_0 y = f(t)` and a candidate solution `y(t)`, start
+//! Dormand–Prince 5(4) (tight tolerances: RelTol 1e-10, AbsTol 1e-12) from
+//! the candidate's own value and derivatives at `t0`, integrate over a span
+//! chosen from the ODE's time scales, and report the largest difference
+//! between the two relative to the solution's size. A candidate that does
+//! not satisfy the ODE drifts away from the integrated one, so the check
+//! catches a wrong answer (the seed's `3/2 sin 4t − 1/4 cos 4t + 1/4` for
+//! `x'' − 4x' + 16x = 0`) even when its initial values are right; the
+//! conditions themselves are verified exactly by the `ode` layer.
+//!
+//! It must not print or know the language; the `dsolve` builtin records
+//! checks and `odelab run` prints the table.
+
+use nalgebra::DMatrix;
+
+use crate::cas::{self, Expr};
+use crate::numeric::rk::{self, Abort, Fallible, Options, Tableau};
+use crate::ode::linear::LinearOde;
+
+/// Relative tolerance of a passing check: max |analytic − numeric| must
+/// stay below this times max(1, max |analytic|).
+pub const TOLERANCE: f64 = 1e-6;
+
+/// One completed comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrossCheck {
+    /// The ODE as MATLAB text (`D2x + 16*x = 0`).
+    pub ode: String,
+    /// The interval integrated.
+    pub span: (f64, f64),
+    /// max |analytic − numeric| over the integrator's output points.
+    pub max_error: f64,
+    /// max |analytic| over the same points.
+    pub scale: f64,
+    /// Whether `max_error <= TOLERANCE * max(1, scale)`.
+    pub passed: bool,
+    /// Steps the integrator took.
+    pub steps: u64,
+}
+
+/// Why a check could not be run (not a failure: nothing was compared).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Skip {
+    /// The answer still has arbitrary constants or symbolic parameters.
+    #[error("the answer is not numeric: it has {0}")]
+    NotNumeric(String),
+    /// The forcing or the solution could not be evaluated at some time.
+    #[error("cannot evaluate {0} numerically")]
+    NotEvaluable(String),
+    /// The integrator stopped (it reports why).
+    #[error("the integrator stopped: {0}")]
+    Integrator(String),
+    /// An ODE of order 0 has nothing to integrate.
+    #[error("not a differential equation")]
+    NoOrder,
+}
+
+/// The ODE as MATLAB's legacy text: `4*D2x + 8*Dx + 12*x = 36`.
+pub fn ode_text(ode: &LinearOde) -> String {
+    let mut terms = Vec::new();
+    for (k, a) in ode.coeffs.iter().enumerate().rev() {
+        if a.is_zero() {
+            continue;
+        }
+        let d = match k {
+            0 => ode.unknown.clone(),
+            1 => format!("D{}", ode.unknown),
+            _ => format!("D{k}{}", ode.unknown),
+        };
+        let text = cas::to_matlab(a);
+        terms.push(if text == "1" {
+            d
+        } else if text == "-1" {
+            format!("-{d}")
+        } else {
+            let sum = text
+                .char_indices()
+                .any(|(i, c)| i > 0 && (c == '+' || c == '-'));
+            if sum {
+                format!("({text})*{d}")
+            } else {
+                format!("{text}*{d}")
+            }
+        });
+    }
+    let lhs = terms.join(" + ").replace("+ -", "- ");
+    format!("{lhs} = {}", cas::to_matlab(&ode.forcing))
+}
+
+fn constant(e: &Expr, what: &str) -> Result<f64, Skip> {
+    e.eval_f64(&|_| None)
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| Skip::NotNumeric(format!("{what} {}", cas::to_matlab(e))))
+}
+
+/// The span to integrate from `t0`: about three periods of the slowest
+/// oscillation or five time constants of the slowest decay, shorter when a
+/// mode grows (so that the solution stays representable), within [0.5, 20].
+pub fn default_span(coeffs: &[f64], t0: f64) -> (f64, f64) {
+    let n = coeffs.len().saturating_sub(1);
+    let lead = coeffs.get(n).copied().unwrap_or(1.0);
+    let mut base: f64 = 0.0;
+    let mut growth: f64 = 0.0;
+    if n >= 1 && lead != 0.0 {
+        // Companion matrix of the characteristic polynomial.
+        let c = DMatrix::from_fn(n, n, |i, j| {
+            if i + 1 == j {
+                1.0
+            } else if i == n - 1 {
+                -coeffs[j] / lead
+            } else {
+                0.0
+            }
+        });
+        for l in c.complex_eigenvalues().iter() {
+            if l.im.abs() > 1e-9 {
+                base = base.max(3.0 * std::f64::consts::TAU / l.im.abs());
+            }
+            if l.re < -1e-9 {
+                base = base.max(5.0 / -l.re);
+            } else if l.re > 1e-9 {
+                growth = growth.max(l.re);
+            }
+        }
+    }
+    let mut span = if base > 0.0 { base } else { 10.0 };
+    if growth > 0.0 {
+        span = span.min(6.0 / growth);
+    }
+    (t0, t0 + span.clamp(0.5, 20.0))
+}
+
+/// Compare `solution` with Dormand–Prince on `ode`, starting at `t0` from
+/// the solution's own initial values, over `span` (default
+/// [`default_span`]).
+pub fn check(
+    solution: &Expr,
+    ode: &LinearOde,
+    t0: f64,
+    span: Option<(f64, f64)>,
+) -> Result<CrossCheck, Skip> {
+    let var = ode.var.as_str();
+    let n = ode.order();
+    if n == 0 {
+        return Err(Skip::NoOrder);
+    }
+    let free: Vec<String> = solution
+        .symbols()
+        .into_iter()
+        .chain(ode.forcing.symbols())
+        .filter(|s| &**s != var)
+        .map(|s| s.to_string())
+        .collect();
+    if !free.is_empty() {
+        let mut free = free;
+        free.sort();
+        free.dedup();
+        return Err(Skip::NotNumeric(free.join(", ")));
+    }
+    let coeffs: Vec<f64> = ode
+        .coeffs
+        .iter()
+        .map(|a| constant(a, "the coefficient"))
+        .collect::<Result<_, _>>()?;
+    let lead = coeffs[n];
+    let at = |e: &Expr, t: f64| e.eval_f64(&|s| (s == var).then_some(t));
+    // Initial state from the candidate itself.
+    let mut derivative = solution.clone();
+    let mut y0 = Vec::with_capacity(n);
+    for k in 0..n {
+        let v = at(&derivative, t0)
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                Skip::NotEvaluable(format!("derivative {k} of the solution at t = {t0}"))
+            })?;
+        y0.push(v);
+        derivative = cas::differentiate(&derivative, var);
+    }
+    let span = span.unwrap_or_else(|| default_span(&coeffs, t0));
+    let forcing = ode.forcing.clone();
+    let rhs = Fallible(|t: f64, y: &[f64], dy: &mut [f64]| {
+        let f = at(&forcing, t).filter(|v| v.is_finite()).ok_or(Abort)?;
+        dy[..n - 1].copy_from_slice(&y[1..n]);
+        let mut acc = f;
+        for k in 0..n {
+            acc -= coeffs[k] * y[k];
+        }
+        dy[n - 1] = acc / lead;
+        Ok(())
+    });
+    let opts = Options {
+        rel_tol: 1e-10,
+        abs_tol: vec![1e-12],
+        ..Options::default()
+    };
+    let sol = rk::solve(
+        &Tableau::dormand_prince(),
+        rhs,
+        &[span.0, span.1],
+        &y0,
+        &opts,
+        None,
+    )
+    .map_err(|e| match e {
+        rk::Error::Aborted { .. } => {
+            Skip::NotEvaluable(format!("the forcing {}", cas::to_matlab(&ode.forcing)))
+        }
+        other => Skip::Integrator(other.to_string()),
+    })?;
+    let mut max_error: f64 = 0.0;
+    let mut scale: f64 = 0.0;
+    for (k, &t) in sol.t.iter().enumerate() {
+        let exact = at(solution, t)
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| Skip::NotEvaluable(format!("the solution at t = {t}")))?;
+        max_error = max_error.max((exact - sol.y[k * n]).abs());
+        scale = scale.max(exact.abs());
+    }
+    Ok(CrossCheck {
+        ode: ode_text(ode),
+        span,
+        max_error,
+        scale,
+        passed: max_error <= TOLERANCE * scale.max(1.0),
+        steps: sol.stats.n_steps,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ode::input::from_strings;
+    use crate::ode::linear::extract;
+
+    fn ode_of(text: &str) -> LinearOde {
+        let p = from_strings(&[text.to_string()]).unwrap();
+        extract(&p.equations[0], &p.unknowns[0], &p.var).unwrap()
+    }
+
+    fn expr(text: &str) -> Expr {
+        cas::lower(&crate::syntax::parse_expression_at(text, 0).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn the_course_answer_passes_and_the_seed_mistake_fails() {
+        let ode = ode_of("D2x + 16*x = 0");
+        let ok = check(&expr("3/2*sin(4*t)"), &ode, 0.0, None).unwrap();
+        assert!(ok.passed, "{ok:?}");
+        assert_eq!(ok.ode, "D2x + 16*x = 0");
+        // The seed's "solution" of x'' - 4x' + 16x = 0 starts at x(0) = 0,
+        // x'(0) = 6 but is not a solution.
+        let seed = check(
+            &expr("3/2*sin(4*t) - 1/4*cos(4*t) + 1/4"),
+            &ode_of("D2x - 4*Dx + 16*x = 0"),
+            0.0,
+            None,
+        )
+        .unwrap();
+        assert!(!seed.passed);
+        assert!(seed.max_error > 1.0);
+    }
+
+    #[test]
+    fn forced_and_growing() {
+        // 4x'' + 8x' + 12x = 36 from rest: x = 3 - 3 e^{-t}(cos √2 t + sin(√2 t)/√2).
+        let c = check(
+            &expr("3 - 3*exp(-t)*(cos(sqrt(2)*t) + sin(sqrt(2)*t)/sqrt(2))"),
+            &ode_of("4*D2x + 8*Dx + 12*x = 36"),
+            0.0,
+            None,
+        )
+        .unwrap();
+        assert!(c.passed, "{c:?}");
+        // Growing: x'' - 4x' + 16x = 0, x = √3 e^{2t} sin(2√3 t) (hand).
+        let g = check(
+            &expr("sqrt(3)*exp(2*t)*sin(2*sqrt(3)*t)"),
+            &ode_of("D2x - 4*Dx + 16*x = 0"),
+            0.0,
+            None,
+        )
+        .unwrap();
+        assert!(g.passed, "{g:?}");
+        assert!(g.span.1 <= 3.0 + 1e-12, "growth 2 limits the span to 6/2");
+    }
+
+    #[test]
+    fn symbols_skip() {
+        let e = check(&expr("C1*cos(4*t)"), &ode_of("D2x + 16*x = 0"), 0.0, None);
+        assert_eq!(e, Err(Skip::NotNumeric("C1".into())));
+    }
+
+    #[test]
+    fn spans() {
+        // x'' + 16x: period π/2, three periods.
+        let (_, b) = default_span(&[16.0, 0.0, 1.0], 0.0);
+        assert!((b - 1.5 * std::f64::consts::PI).abs() < 1e-9);
+        // x' + x: five time constants.
+        assert_eq!(default_span(&[1.0, 1.0], 2.0), (2.0, 7.0));
+        // x'' = 0: no time scale.
+        assert_eq!(default_span(&[0.0, 0.0, 1.0], 0.0), (0.0, 10.0));
+    }
+}
