@@ -93,10 +93,11 @@ A2 = sqrt((-2)^2 + (0/wn)^2);  % 2 m
 assert(abs(A1 - 1.5) < 1e-12 && abs(A2 - 2) < 1e-12, 'amplitudes');
 assert(abs(max(abs(xs2)) - A2) < 1e-12, 'the cosine reaches its amplitude at t = 0');
 
+% fplot draws a symbolic answer directly, no sampling by hand.
 figure
-plot(tp, xf(tp), 'b-', 'LineWidth', 1.5)
+fplot(x1, [tp(1) tp(end)], 'b-', 'LineWidth', 1.5)
 hold on
-plot(tp, -2*cos(4*tp), 'r--', 'LineWidth', 1.5)
+fplot(x2, [tp(1) tp(end)], 'r--', 'LineWidth', 1.5)
 hold off
 grid on
 xlabel('Time t (s)')
