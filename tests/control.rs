@@ -909,3 +909,40 @@ fn a_ninefold_pole_beyond_the_exact_route_is_still_accurate() {
         assert!((a - b).abs() < 1e-12, "{y:?} vs {imp:?}");
     }
 }
+
+#[test]
+fn response_plots_draw_into_the_figure_and_leave_hold_as_it_was() {
+    let mut interp = odelab::lang::Interp::new(Box::new(std::io::sink()));
+    odelab::session::run_source(
+        &mut interp,
+        "s1 = tf(1, [1 1]); s2 = tf(1, [1 2]);\n\
+         step(s1, s2)\n\
+         figure\n\
+         pzmap(tf([1 3], [1 3 2]))\n\
+         figure\n\
+         bode(s1)\n",
+    )
+    .expect("runs");
+    let figs = interp.ctx.figures.open();
+    assert_eq!(figs.len(), 3);
+    // Two step responses held together, then hold released.
+    let ax = &figs[0].axes[0];
+    assert_eq!(ax.series.len(), 2);
+    assert!(!ax.hold, "step(s1, s2) must not leave the axes held");
+    // s1's step response 1 - e^{-t} ends near 1 (hand).
+    let last = *ax.series[0].y.last().expect("points");
+    assert!((last - 1.0).abs() < 0.01, "{last}");
+    // pzmap: poles -1, -2 as crosses, zero -3 as a circle.
+    let pz = &figs[1].axes[0];
+    assert_eq!(pz.series.len(), 2);
+    let mut poles = pz.series[0].x.clone();
+    poles.sort_by(f64::total_cmp);
+    assert!((poles[0] + 2.0).abs() < 1e-9 && (poles[1] + 1.0).abs() < 1e-9);
+    assert_eq!(pz.series[1].x, vec![-3.0]);
+    assert!(!pz.hold);
+    // bode: two panels, magnitude on a log frequency axis.
+    let b = &figs[2];
+    assert_eq!(b.axes.len(), 2);
+    assert_eq!(b.axes[0].xscale, odelab::plot::Scale::Log);
+    assert_eq!(b.axes[1].ylabel.as_deref(), Some("Phase (deg)"));
+}

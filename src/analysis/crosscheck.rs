@@ -60,36 +60,48 @@ pub enum Skip {
     NoOrder,
 }
 
-/// The ODE as MATLAB's legacy text: `4*D2x + 8*Dx + 12*x = 36`.
-pub fn ode_text(ode: &LinearOde) -> String {
+/// One equation's left side as MATLAB's legacy text: `4*D2x + 8*Dx + 12*x`;
+/// `coeffs[j][k]` multiplies the k-th derivative of `unknowns[j]`.
+fn lhs_text(coeffs: &[Vec<Expr>], unknowns: &[String]) -> String {
     let mut terms = Vec::new();
-    for (k, a) in ode.coeffs.iter().enumerate().rev() {
-        if a.is_zero() {
-            continue;
-        }
-        let d = match k {
-            0 => ode.unknown.clone(),
-            1 => format!("D{}", ode.unknown),
-            _ => format!("D{k}{}", ode.unknown),
-        };
-        let text = cas::to_matlab(a);
-        terms.push(if text == "1" {
-            d
-        } else if text == "-1" {
-            format!("-{d}")
-        } else {
-            let sum = text
+    for (row, unknown) in coeffs.iter().zip(unknowns) {
+        for (k, a) in row.iter().enumerate().rev() {
+            if a.is_zero() {
+                continue;
+            }
+            let d = match k {
+                0 => unknown.clone(),
+                1 => format!("D{unknown}"),
+                _ => format!("D{k}{unknown}"),
+            };
+            let text = cas::to_matlab(a);
+            terms.push(if text == "1" {
+                d
+            } else if text == "-1" {
+                format!("-{d}")
+            } else if text
                 .char_indices()
-                .any(|(i, c)| i > 0 && (c == '+' || c == '-'));
-            if sum {
+                .any(|(i, c)| i > 0 && (c == '+' || c == '-'))
+            {
                 format!("({text})*{d}")
             } else {
                 format!("{text}*{d}")
-            }
-        });
+            });
+        }
     }
-    let lhs = terms.join(" + ").replace("+ -", "- ");
-    format!("{lhs} = {}", cas::to_matlab(&ode.forcing))
+    terms.join(" + ").replace("+ -", "- ")
+}
+
+/// The ODE as MATLAB's legacy text: `4*D2x + 8*Dx + 12*x = 36`.
+pub fn ode_text(ode: &LinearOde) -> String {
+    format!(
+        "{} = {}",
+        lhs_text(
+            std::slice::from_ref(&ode.coeffs),
+            std::slice::from_ref(&ode.unknown)
+        ),
+        cas::to_matlab(&ode.forcing)
+    )
 }
 
 fn constant(e: &Expr, what: &str) -> Result<f64, Skip> {
@@ -98,26 +110,15 @@ fn constant(e: &Expr, what: &str) -> Result<f64, Skip> {
         .ok_or_else(|| Skip::NotNumeric(format!("{what} {}", cas::to_matlab(e))))
 }
 
-/// The span to integrate from `t0`: about three periods of the slowest
-/// oscillation or five time constants of the slowest decay, shorter when a
-/// mode grows (so that the solution stays representable), within [0.5, 20].
-pub fn default_span(coeffs: &[f64], t0: f64) -> (f64, f64) {
-    let n = coeffs.len().saturating_sub(1);
-    let lead = coeffs.get(n).copied().unwrap_or(1.0);
+/// The span to integrate from `t0`, from the eigenvalues of the system's
+/// state matrix: about three periods of the slowest oscillation or five
+/// time constants of the slowest decay, shorter when a mode grows (so
+/// that the solution stays representable), within [0.5, 20].
+fn span_from(state: &DMatrix<f64>, t0: f64) -> (f64, f64) {
     let mut base: f64 = 0.0;
     let mut growth: f64 = 0.0;
-    if n >= 1 && lead != 0.0 {
-        // Companion matrix of the characteristic polynomial.
-        let c = DMatrix::from_fn(n, n, |i, j| {
-            if i + 1 == j {
-                1.0
-            } else if i == n - 1 {
-                -coeffs[j] / lead
-            } else {
-                0.0
-            }
-        });
-        for l in c.complex_eigenvalues().iter() {
+    if state.nrows() > 0 {
+        for l in state.complex_eigenvalues().iter() {
             if l.im.abs() > 1e-9 {
                 base = base.max(3.0 * std::f64::consts::TAU / l.im.abs());
             }
@@ -135,62 +136,225 @@ pub fn default_span(coeffs: &[f64], t0: f64) -> (f64, f64) {
     (t0, t0 + span.clamp(0.5, 20.0))
 }
 
+/// [`span_from`] for one ODE with these coefficients (lowest order first).
+pub fn default_span(coeffs: &[f64], t0: f64) -> (f64, f64) {
+    let n = coeffs.len().saturating_sub(1);
+    let lead = coeffs.get(n).copied().unwrap_or(1.0);
+    if n == 0 || lead == 0.0 {
+        return span_from(&DMatrix::zeros(0, 0), t0);
+    }
+    // The companion matrix of the characteristic polynomial.
+    let c = DMatrix::from_fn(n, n, |i, j| {
+        if i + 1 == j {
+            1.0
+        } else if i == n - 1 {
+            -coeffs[j] / lead
+        } else {
+            0.0
+        }
+    });
+    span_from(&c, t0)
+}
+
+/// A linear system `Σ_j Σ_k c_ijk x_j^(k) = f_i` in first-order form:
+/// the state holds each unknown's derivatives below its highest order.
+struct FirstOrder {
+    /// Highest derivative order of each unknown.
+    orders: Vec<usize>,
+    /// Where each unknown's derivatives start in the state.
+    offsets: Vec<usize>,
+    /// `A⁻¹`: A holds the coefficients of the highest derivatives.
+    lead_inverse: DMatrix<f64>,
+    /// `L`: the coefficients of the state in each equation.
+    lower: DMatrix<f64>,
+    /// The forcing of each equation.
+    forcing: Vec<Expr>,
+}
+
+impl FirstOrder {
+    fn new(coeffs: &[Vec<Vec<Expr>>], forcing: Vec<Expr>) -> Result<FirstOrder, Skip> {
+        let m = forcing.len();
+        let unknowns = coeffs.first().map_or(0, Vec::len);
+        if m != unknowns || m == 0 {
+            return Err(Skip::NotNumeric(format!(
+                "{m} equations for {unknowns} unknowns"
+            )));
+        }
+        let orders: Vec<usize> = (0..m)
+            .map(|j| {
+                coeffs
+                    .iter()
+                    .filter_map(|eq| eq[j].iter().rposition(|c| !c.is_zero()))
+                    .max()
+                    .unwrap_or(0)
+            })
+            .collect();
+        if orders.contains(&0) {
+            return Err(Skip::NoOrder);
+        }
+        let mut offsets = Vec::with_capacity(m);
+        let mut size = 0;
+        for &n in &orders {
+            offsets.push(size);
+            size += n;
+        }
+        let mut lead = DMatrix::zeros(m, m);
+        let mut lower = DMatrix::zeros(m, size);
+        for (i, eq) in coeffs.iter().enumerate() {
+            for (j, row) in eq.iter().enumerate() {
+                for (k, c) in row.iter().enumerate() {
+                    if c.is_zero() {
+                        continue;
+                    }
+                    let v = constant(c, "the coefficient")?;
+                    if k == orders[j] {
+                        lead[(i, j)] = v;
+                    } else {
+                        lower[(i, offsets[j] + k)] = v;
+                    }
+                }
+            }
+        }
+        let lead_inverse = lead.try_inverse().ok_or_else(|| {
+            Skip::NotNumeric("a singular matrix of highest-derivative coefficients".into())
+        })?;
+        Ok(FirstOrder {
+            orders,
+            offsets,
+            lead_inverse,
+            lower,
+            forcing,
+        })
+    }
+
+    fn size(&self) -> usize {
+        self.lower.ncols()
+    }
+
+    /// The state matrix of the homogeneous system (for the span).
+    fn state_matrix(&self) -> DMatrix<f64> {
+        let n = self.size();
+        let mut f = DMatrix::zeros(n, n);
+        let top = -(&self.lead_inverse * &self.lower);
+        for (j, (&off, &order)) in self.offsets.iter().zip(&self.orders).enumerate() {
+            for k in 0..order - 1 {
+                f[(off + k, off + k + 1)] = 1.0;
+            }
+            for c in 0..n {
+                f[(off + order - 1, c)] = top[(j, c)];
+            }
+        }
+        f
+    }
+}
+
+/// Compare a system's solution (`values[j]` solves for `unknowns[j]`)
+/// with Dormand–Prince on the equations (`lhs - rhs` each), from the
+/// solution's own state at `t0`.
+pub fn check_system(
+    values: &[Expr],
+    unknowns: &[String],
+    equations: &[Expr],
+    var: &str,
+    t0: f64,
+    span: Option<(f64, f64)>,
+) -> Result<CrossCheck, Skip> {
+    let mut coeffs = Vec::with_capacity(equations.len());
+    let mut forcing = Vec::with_capacity(equations.len());
+    let mut texts = Vec::with_capacity(equations.len());
+    for e in equations {
+        let (c, f) = crate::ode::linear::extract_many(e, unknowns, var)
+            .map_err(|e| Skip::NotNumeric(e.to_string()))?;
+        texts.push(format!(
+            "{} = {}",
+            lhs_text(&c, unknowns),
+            cas::to_matlab(&f)
+        ));
+        coeffs.push(c);
+        forcing.push(f);
+    }
+    compare(values, &coeffs, forcing, var, t0, span, texts.join("; "))
+}
+
 /// Compare `solution` with Dormand–Prince on `ode`, starting at `t0` from
-/// the solution's own initial values, over `span` (default
-/// [`default_span`]).
+/// the solution's own initial values, over `span` (default: from the
+/// ODE's time scales).
 pub fn check(
     solution: &Expr,
     ode: &LinearOde,
     t0: f64,
     span: Option<(f64, f64)>,
 ) -> Result<CrossCheck, Skip> {
-    let var = ode.var.as_str();
-    let n = ode.order();
-    if n == 0 {
-        return Err(Skip::NoOrder);
-    }
-    let free: Vec<String> = solution
-        .symbols()
-        .into_iter()
-        .chain(ode.forcing.symbols())
+    compare(
+        std::slice::from_ref(solution),
+        &[vec![ode.coeffs.clone()]],
+        vec![ode.forcing.clone()],
+        &ode.var,
+        t0,
+        span,
+        ode_text(ode),
+    )
+}
+
+fn compare(
+    values: &[Expr],
+    coeffs: &[Vec<Vec<Expr>>],
+    forcing: Vec<Expr>,
+    var: &str,
+    t0: f64,
+    span: Option<(f64, f64)>,
+    text: String,
+) -> Result<CrossCheck, Skip> {
+    let mut free: Vec<String> = values
+        .iter()
+        .chain(&forcing)
+        .flat_map(Expr::symbols)
         .filter(|s| &**s != var)
         .map(|s| s.to_string())
         .collect();
     if !free.is_empty() {
-        let mut free = free;
         free.sort();
         free.dedup();
         return Err(Skip::NotNumeric(free.join(", ")));
     }
-    let coeffs: Vec<f64> = ode
-        .coeffs
-        .iter()
-        .map(|a| constant(a, "the coefficient"))
-        .collect::<Result<_, _>>()?;
-    let lead = coeffs[n];
-    let at = |e: &Expr, t: f64| e.eval_f64(&|s| (s == var).then_some(t));
-    // Initial state from the candidate itself.
-    let mut derivative = solution.clone();
-    let mut y0 = Vec::with_capacity(n);
-    for k in 0..n {
-        let v = at(&derivative, t0)
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| {
-                Skip::NotEvaluable(format!("derivative {k} of the solution at t = {t0}"))
-            })?;
-        y0.push(v);
-        derivative = cas::differentiate(&derivative, var);
+    let system = FirstOrder::new(coeffs, forcing)?;
+    if values.len() != system.orders.len() {
+        return Err(Skip::NotNumeric("a solution for every unknown".into()));
     }
-    let span = span.unwrap_or_else(|| default_span(&coeffs, t0));
-    let forcing = ode.forcing.clone();
-    let rhs = Fallible(|t: f64, y: &[f64], dy: &mut [f64]| {
-        let f = at(&forcing, t).filter(|v| v.is_finite()).ok_or(Abort)?;
-        dy[..n - 1].copy_from_slice(&y[1..n]);
-        let mut acc = f;
-        for k in 0..n {
-            acc -= coeffs[k] * y[k];
+    let at = |e: &Expr, t: f64| e.eval_f64(&|s| (s == var).then_some(t));
+    // The initial state from the candidate itself.
+    let mut y0 = vec![0.0; system.size()];
+    for (j, value) in values.iter().enumerate() {
+        let mut derivative = value.clone();
+        for k in 0..system.orders[j] {
+            y0[system.offsets[j] + k] =
+                at(&derivative, t0)
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| {
+                        Skip::NotEvaluable(format!("derivative {k} of the solution at t = {t0}"))
+                    })?;
+            derivative = cas::differentiate(&derivative, var);
         }
-        dy[n - 1] = acc / lead;
+    }
+    let span = span.unwrap_or_else(|| span_from(&system.state_matrix(), t0));
+    let m = system.orders.len();
+    let mut rest = vec![0.0; m];
+    let rhs = Fallible(|t: f64, y: &[f64], dy: &mut [f64]| {
+        for i in 0..m {
+            let f = at(&system.forcing[i], t)
+                .filter(|v| v.is_finite())
+                .ok_or(Abort)?;
+            let mut acc = f;
+            for (c, &v) in system.lower.row(i).iter().zip(y) {
+                acc -= c * v;
+            }
+            rest[i] = acc;
+        }
+        for j in 0..m {
+            let (off, order) = (system.offsets[j], system.orders[j]);
+            dy[off..off + order - 1].copy_from_slice(&y[off + 1..off + order]);
+            dy[off + order - 1] = (0..m).map(|i| system.lead_inverse[(j, i)] * rest[i]).sum();
+        }
         Ok(())
     });
     let opts = Options {
@@ -207,22 +371,23 @@ pub fn check(
         None,
     )
     .map_err(|e| match e {
-        rk::Error::Aborted { .. } => {
-            Skip::NotEvaluable(format!("the forcing {}", cas::to_matlab(&ode.forcing)))
-        }
+        rk::Error::Aborted { .. } => Skip::NotEvaluable("the forcing".into()),
         other => Skip::Integrator(other.to_string()),
     })?;
+    let n = system.size();
     let mut max_error: f64 = 0.0;
     let mut scale: f64 = 0.0;
-    for (k, &t) in sol.t.iter().enumerate() {
-        let exact = at(solution, t)
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| Skip::NotEvaluable(format!("the solution at t = {t}")))?;
-        max_error = max_error.max((exact - sol.y[k * n]).abs());
-        scale = scale.max(exact.abs());
+    for (row, &t) in sol.t.iter().enumerate() {
+        for (j, value) in values.iter().enumerate() {
+            let exact = at(value, t)
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| Skip::NotEvaluable(format!("the solution at t = {t}")))?;
+            max_error = max_error.max((exact - sol.y[row * n + system.offsets[j]]).abs());
+            scale = scale.max(exact.abs());
+        }
     }
     Ok(CrossCheck {
-        ode: ode_text(ode),
+        ode: text,
         span,
         max_error,
         scale,
@@ -286,6 +451,43 @@ mod tests {
         .unwrap();
         assert!(g.passed, "{g:?}");
         assert!(g.span.1 <= 3.0 + 1e-12, "growth 2 limits the span to 6/2");
+    }
+
+    #[test]
+    fn systems() {
+        // x1'' = -2 x1 + x2, x2'' = x1 - 2 x2 from x1 = 1, rest 0 (hand:
+        // modes 1 and sqrt(3), x1 = (cos t + cos(sqrt(3) t))/2).
+        let p = from_strings(&[
+            "D2x1 + 2*x1 - x2 = 0".to_string(),
+            "D2x2 - x1 + 2*x2 = 0".to_string(),
+        ])
+        .unwrap();
+        let good = [
+            expr("cos(t)/2 + cos(sqrt(3)*t)/2"),
+            expr("cos(t)/2 - cos(sqrt(3)*t)/2"),
+        ];
+        let c = check_system(&good, &p.unknowns, &p.equations, &p.var, 0.0, None).unwrap();
+        assert!(c.passed, "{c:?}");
+        assert_eq!(c.ode, "D2x1 + 2*x1 - x2 = 0; -x1 + D2x2 + 2*x2 = 0");
+        // Swapping the modes' signs breaks it.
+        let bad = [
+            expr("cos(t)/2 + cos(sqrt(3)*t)/2"),
+            expr("cos(t)/2 + cos(sqrt(3)*t)/2"),
+        ];
+        let c = check_system(&bad, &p.unknowns, &p.equations, &p.var, 0.0, None).unwrap();
+        assert!(!c.passed);
+        // First order: x' = y, y' = -x from (1, 0).
+        let q = from_strings(&["Dx = y".to_string(), "Dy = -x".to_string()]).unwrap();
+        let c = check_system(
+            &[expr("cos(t)"), expr("-sin(t)")],
+            &q.unknowns,
+            &q.equations,
+            &q.var,
+            0.0,
+            None,
+        )
+        .unwrap();
+        assert!(c.passed, "{c:?}");
     }
 
     #[test]

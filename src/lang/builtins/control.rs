@@ -413,6 +413,15 @@ fn call(ctx: &mut Ctx, name: &str, args: &[Value]) -> EvalResult<()> {
     Ok(())
 }
 
+/// Draw with `draw`, then put `hold` back as it was: a command that draws
+/// several lines holds them itself, and must not leave the user's axes held.
+fn keeping_hold(ctx: &mut Ctx, draw: impl FnOnce(&mut Ctx) -> EvalResult<()>) -> EvalResult<()> {
+    let held = ctx.figures.current_axes().hold;
+    let result = draw(ctx);
+    ctx.figures.current_axes().hold = held;
+    result
+}
+
 fn draw_time(ctx: &mut Ctx, t: &[f64], y: &[f64], title: &str) -> EvalResult<()> {
     call(
         ctx,
@@ -475,14 +484,17 @@ fn time_response(
             "Impulse Response"
         };
         let many = responses.len() > 1;
-        for (k, (t, y, spec)) in responses.iter().enumerate() {
-            if many && k == 1 {
-                call(ctx, "hold", &[Value::str("on")])?;
+        keeping_hold(ctx, |ctx| {
+            for (k, (t, y, spec)) in responses.iter().enumerate() {
+                if many && k == 1 {
+                    call(ctx, "hold", &[Value::str("on")])?;
+                }
+                let mut plot_args = vec![Value::row(t.clone()), Value::row(y.clone())];
+                plot_args.extend(spec.clone());
+                call(ctx, "plot", &plot_args)?;
             }
-            let mut plot_args = vec![Value::row(t.clone()), Value::row(y.clone())];
-            plot_args.extend(spec.clone());
-            call(ctx, "plot", &plot_args)?;
-        }
+            Ok(())
+        })?;
         call(ctx, "title", &[Value::str(title)])?;
         call(ctx, "xlabel", &[Value::str("Time (seconds)")])?;
         call(ctx, "ylabel", &[Value::str("Amplitude")])?;
@@ -508,9 +520,11 @@ fn lsim_builtin(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Out
     let t = samples(&args[2], "lsim", "the time t")?;
     let y = response::lsim(&sys, &u, &t).map_err(|e| err("lsim", e))?;
     if nargout == 0 {
-        call(ctx, "plot", &[Value::row(t.clone()), Value::row(u)])?;
-        call(ctx, "hold", &[Value::str("on")])?;
-        draw_time(ctx, &t, &y, "Linear Simulation Results")?;
+        keeping_hold(ctx, |ctx| {
+            call(ctx, "plot", &[Value::row(t.clone()), Value::row(u)])?;
+            call(ctx, "hold", &[Value::str("on")])?;
+            draw_time(ctx, &t, &y, "Linear Simulation Results")
+        })?;
         return Ok(Outputs::None);
     }
     Ok(Outputs::Many(vec![column(y), column(t)]))
@@ -707,9 +721,11 @@ fn pzmap_builtin(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Ou
     if nargout == 0 {
         let re = |v: &[Complex64]| Value::row(v.iter().map(|c| c.re).collect());
         let im = |v: &[Complex64]| Value::row(v.iter().map(|c| c.im).collect());
-        call(ctx, "plot", &[re(&p), im(&p), Value::str("x")])?;
-        call(ctx, "hold", &[Value::str("on")])?;
-        call(ctx, "plot", &[re(&z), im(&z), Value::str("o")])?;
+        keeping_hold(ctx, |ctx| {
+            call(ctx, "plot", &[re(&p), im(&p), Value::str("x")])?;
+            call(ctx, "hold", &[Value::str("on")])?;
+            call(ctx, "plot", &[re(&z), im(&z), Value::str("o")])
+        })?;
         call(ctx, "title", &[Value::str("Pole-Zero Map")])?;
         call(ctx, "xlabel", &[Value::str("Real Axis (seconds^{-1})")])?;
         call(

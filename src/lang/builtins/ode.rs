@@ -51,8 +51,8 @@ fn dsolve(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> 
         from_symbolic(&args)?
     };
     let answer = ode::solve_parsed(&parsed, &ctx.assumptions)?;
-    if let (Some(_), ode::Answer::One(s)) = (&ctx.crosschecks, &answer) {
-        record_crosscheck(ctx, s, &parsed.conditions);
+    if ctx.crosschecks.is_some() {
+        record_crosscheck(ctx, &answer, &parsed);
     }
     if steps {
         ctx.print(&answer.steps_text());
@@ -105,13 +105,30 @@ fn condition_point(conditions: &[Expr], unknown: &str) -> Option<f64> {
     conditions.iter().find_map(|c| find(c, unknown))
 }
 
-/// Under `odelab run`: cross-check an answer that has conditions (and so
-/// no arbitrary constants to speak of) against ode45.
-fn record_crosscheck(ctx: &mut Ctx, s: &ode::Solution, conditions: &[Expr]) {
-    let Some(t0) = condition_point(conditions, &s.unknown) else {
-        return;
+/// Under `odelab run`: cross-check an answer that has conditions against
+/// ode45 (cases of a symbolic regime split are not numeric; skipped).
+fn record_crosscheck(ctx: &mut Ctx, answer: &ode::Answer, parsed: &input::Parsed) {
+    use crate::analysis::crosscheck;
+    let result = match answer {
+        ode::Answer::One(s) => {
+            let Some(t0) = condition_point(&parsed.conditions, &s.unknown) else {
+                return;
+            };
+            crosscheck::check(&s.value, &s.ode, t0, None)
+        }
+        ode::Answer::System(s) => {
+            let Some(t0) = s
+                .values
+                .iter()
+                .find_map(|(u, _)| condition_point(&parsed.conditions, u))
+            else {
+                return;
+            };
+            let (unknowns, values): (Vec<String>, Vec<Expr>) = s.values.iter().cloned().unzip();
+            crosscheck::check_system(&values, &unknowns, &parsed.equations, &parsed.var, t0, None)
+        }
+        ode::Answer::Cases(_) => return,
     };
-    let result = crate::analysis::crosscheck::check(&s.value, &s.ode, t0, None);
     let span = ctx.statement;
     if let Some(log) = ctx.crosschecks.as_mut() {
         log.push(super::super::interp::CrossRecord { span, result });
