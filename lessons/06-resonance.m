@@ -23,10 +23,9 @@ Y = limit(yw, w, sqrt(k/m))
 Yhand = F/(2*sqrt(k*m))*t*sin(sqrt(k/m)*t);
 assert(isAlways(simplify(Y - Yhand) == 0), 'resonant limit F/(2 sqrt(km)) t sin(sqrt(k/m) t)');
 % It is also what dsolve gives when the forcing is exactly at w0: the
-% amplitude grows linearly in time, without bound. (w0 is written
-% sqrt(k)/sqrt(m), the form dsolve's characteristic roots take; odelab's
-% dsolve does not yet recognise sqrt(k/m) as the same resonant frequency.)
-Yres = dsolve(m*diff(y, t, 2) + k*y == F*cos(sqrt(k)/sqrt(m)*t), [y(0) == 0, Dy(0) == 0]);
+% amplitude grows linearly in time, without bound. (With k, m > 0,
+% dsolve sees that sqrt(k/m) is the root sqrt(k)/sqrt(m) of m r^2 + k.)
+Yres = dsolve(m*diff(y, t, 2) + k*y == F*cos(sqrt(k/m)*t), [y(0) == 0, Dy(0) == 0]);
 assert(isAlways(simplify(Yres - Yhand) == 0), 'dsolve at resonance');
 
 %% The course's experiments: m = 1, k = 1, F = 1, w = 1, c = 0, 0.1, 1

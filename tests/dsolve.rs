@@ -407,3 +407,24 @@ fn random_odes_give_verified_answers_or_errors() {
         "solved {solved}, refused {refused}"
     );
 }
+
+#[test]
+fn resonance_is_found_when_the_frequency_is_written_another_way() {
+    // With k, m > 0, sqrt(k/m) is the natural frequency sqrt(k)/sqrt(m):
+    // the forcing resonates, and from rest (variation of parameters, by
+    // hand) y = F t sin(w t)/(2 m w) = F t sin(w t)/(2 sqrt(k m)).
+    let (out, err) = eval_to_string(
+        "syms m k F positive\n\
+         y = dsolve('m*D2y + k*y = F*cos(sqrt(k/m)*t)', 'y(0)=0', 'Dy(0)=0')\n",
+    );
+    assert_eq!(err, None);
+    assert_eq!(out, "y = F*t*sin(sqrt(k)*t/sqrt(m))/(2*sqrt(k)*sqrt(m))\n");
+    // Without assumptions m and k are taken as physical (positive), so the
+    // general solution is the resonant one plus the free vibration.
+    let (out, err) = eval_to_string("y = dsolve('m*D2y + k*y = F*cos(sqrt(k/m)*t)')\n");
+    assert_eq!(err, None);
+    assert_eq!(
+        out,
+        "y = F*t*sin(sqrt(k)*t/sqrt(m))/(2*sqrt(k)*sqrt(m)) + C1*cos(sqrt(k)*t/sqrt(m)) + C2*sin(sqrt(k)*t/sqrt(m))\n"
+    );
+}

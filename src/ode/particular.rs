@@ -126,13 +126,17 @@ fn hyperbolic_as_exp(e: &Expr) -> Expr {
 }
 
 /// The multiplicity of `rate + frequency*i` among the roots.
-fn multiplicity(roots: &[CharRoot], rate: &Expr, frequency: &Expr) -> u32 {
+/// How often the forcing's rate + i·frequency is a characteristic root.
+/// Equal under the assumptions counts: with `k, m > 0`, the forcing
+/// frequency `sqrt(k/m)` is the root `sqrt(k)/sqrt(m)`.
+fn multiplicity(roots: &[CharRoot], rate: &Expr, frequency: &Expr, a: &cas::Assumptions) -> u32 {
+    let same = |x: &Expr, y: &Expr| {
+        let d = cas::normal(&x.minus(y));
+        d.is_zero() || cas::simplify(&d, a).is_zero()
+    };
     roots
         .iter()
-        .find(|r| {
-            cas::normal(&r.re.minus(rate)).is_zero()
-                && cas::normal(&r.im.minus(frequency)).is_zero()
-        })
+        .find(|r| same(&r.re, rate) && same(&r.im, frequency))
         .map_or(0, |r| r.multiplicity)
 }
 
@@ -141,8 +145,9 @@ pub fn solve_family(
     ode: &LinearOde,
     roots: &[CharRoot],
     family: &mut Family,
+    a: &cas::Assumptions,
 ) -> OdeResult<(Expr, Expr)> {
-    family.resonance = multiplicity(roots, &family.rate, &family.frequency);
+    family.resonance = multiplicity(roots, &family.rate, &family.frequency, a);
     let (trial, unknowns) = trial_terms(
         &ode.var,
         &family.rate,

@@ -311,7 +311,7 @@ fn solve_case(
     let mut particular = Expr::int(0);
     let mut valid_when_nonzero: Vec<Expr> = Vec::new();
     for mut family in families(&ode.forcing, &p.var)? {
-        let (trial, yp) = solve_family(&ode, &rs, &mut family)?;
+        let (trial, yp) = solve_family(&ode, &rs, &mut family, a)?;
         // The unknown coefficients by the names a textbook gives them.
         let shown: Vec<(String, Expr)> = trial
             .symbols()
