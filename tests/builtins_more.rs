@@ -496,3 +496,56 @@ fn errors() {
         check_fails,
     );
 }
+
+/// logspace, sub2ind and ind2sub (GNU Octave 7's output).
+#[test]
+fn log_spacing_and_index_conversion() {
+    run_all(
+        "index conversion",
+        &[
+            ("logspace(0, 2, 3)", "ans =\n\n     1    10   100\n\n"),
+            (
+                "x = logspace(0, pi, 3)",
+                "x =\n\n   1.0000   1.7725   3.1416\n\n",
+            ),
+            ("size(logspace(1, 2))", "ans =\n\n    1   50\n\n"),
+            (
+                "[r, c] = ind2sub([3 4], [5 12])",
+                "r =\n\n   2   3\n\nc =\n\n   2   4\n\n",
+            ),
+            (
+                "[r, c] = ind2sub([2 3 4], [7 24])",
+                "r =\n\n   1   2\n\nc =\n\n    4   12\n\n",
+            ),
+            ("sub2ind([3 4], [2 3], [2 4])", "ans =\n\n    5   12\n\n"),
+            ("sub2ind([2 3 4], 2, 3, 4)", "ans = 24\n"),
+            ("ind2sub([3 4], 7)", "ans = 7\n"),
+        ],
+        check,
+    );
+    check_fails("sub2ind([3 4], 4, 1)", "");
+    check_fails("ind2sub([3 4], 13)", "");
+    check_fails("ind2sub([3 -4], 1)", "");
+}
+
+/// num2str of complex values, with and without a precision (GNU Octave 7).
+#[test]
+fn num2str_of_complex_values() {
+    run_all(
+        "complex num2str",
+        &[
+            (
+                "num2str([0.4135 1.099+0.1617i], 4)",
+                "ans = 0.4135+0i               1.099+0.1617i\n",
+            ),
+            ("num2str(1+2i)", "ans = 1+2i\n"),
+            ("num2str([1+2i 3-4i])", "ans = 1+2i   3-4i\n"),
+            ("num2str(0.5+0.25i, 3)", "ans = 0.5+0.25i\n"),
+            (
+                "num2str([1.5+2i; 3-4.25i])",
+                "ans =\n\n1.5+2i   \n  3-4.25i\n\n",
+            ),
+        ],
+        check,
+    );
+}

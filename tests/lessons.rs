@@ -81,17 +81,26 @@ fn check_figures(stem: &str, out: &Path) -> usize {
         if !svg.exists() && !png.exists() {
             break;
         }
-        let text = std::fs::read_to_string(&svg).unwrap_or_else(|_| panic!("{} is text", svg.display()));
+        let text =
+            std::fs::read_to_string(&svg).unwrap_or_else(|_| panic!("{} is text", svg.display()));
         assert!(
             text.trim_start().starts_with("<svg") && text.trim_end().ends_with("</svg>"),
             "{} is not an SVG document",
             svg.display()
         );
         assert!(text.len() > 2_000, "{} is nearly empty", svg.display());
-        assert!(text.matches("<text").count() >= 4, "{} has no tick labels", svg.display());
+        assert!(
+            text.matches("<text").count() >= 4,
+            "{} has no tick labels",
+            svg.display()
+        );
         let bytes = std::fs::read(&png).unwrap_or_else(|_| panic!("{} exists", png.display()));
         let (w, h) = png_size(&bytes).unwrap_or_else(|| panic!("{} is not a PNG", png.display()));
-        assert!((640..=2000).contains(&w) && (480..=2000).contains(&h), "{}: {w}×{h}", png.display());
+        assert!(
+            (640..=2000).contains(&w) && (480..=2000).contains(&h),
+            "{}: {w}×{h}",
+            png.display()
+        );
         assert!(bytes.len() > 10_000, "{} is nearly empty", png.display());
         n += 1;
     }
@@ -104,9 +113,17 @@ fn every_lesson_matches_its_golden_transcript_and_draws_its_figures() {
     let golden_dir = root().join("tests/golden");
     let mut problems = Vec::new();
     let all = lessons();
-    assert!(all.len() >= 9, "the course has nine lessons, found {}", all.len());
+    assert!(
+        all.len() >= 9,
+        "the course has nine lessons, found {}",
+        all.len()
+    );
     for lesson in &all {
-        let stem = lesson.file_stem().and_then(|s| s.to_str()).unwrap_or("lesson").to_string();
+        let stem = lesson
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .unwrap_or("lesson")
+            .to_string();
         let out = scratch(&stem);
         let (code, stdout, stderr) = run(lesson, &out);
         assert_eq!(code, 0, "{stem} failed:\n{stderr}");
@@ -181,7 +198,10 @@ fn a_wrong_closed_form_fails_its_crosscheck_and_the_run() {
     .expect("script");
     let (code, stdout, stderr) = run(&script, &dir);
     assert_eq!(code, 0, "{stderr}");
-    assert!(stdout.contains("crosscheck: D2x + 16*x = 0 on [0, 4.712]"), "{stdout}");
+    assert!(
+        stdout.contains("crosscheck: D2x + 16*x = 0 on [0, 4.712]"),
+        "{stdout}"
+    );
     assert!(stdout.contains("(pass)"), "{stdout}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -22,6 +22,9 @@ pub const BUILTINS: &[Builtin] = &[
     pure("zeros", 0, VARIADIC, "zeros(n), zeros(r, c), zeros(r, c, p, ...): an array of zeros", zeros),
     pure("ones", 0, VARIADIC, "ones(n), ones(r, c), ones(r, c, p, ...): an array of ones", ones),
     pure("eye", 0, VARIADIC, "eye(n), eye(r, c): the identity matrix", eye),
+    pure("logspace", 2, 3, "logspace(a, b, n): n points from 10^a to 10^b, equally spaced in the exponent (n = 50); logspace(a, pi) ends at pi", logspace),
+    pure("sub2ind", 2, VARIADIC, "sub2ind(sz, i, j, ...): linear indices of subscripts in an array of size sz", sub2ind),
+    pure("ind2sub", 2, 2, "[i, j, ...] = ind2sub(sz, ind): subscripts of linear indices (the last output spans the remaining dimensions)", ind2sub),
     pure("linspace", 2, 3, "linspace(a, b, n): n equally spaced points from a to b (n = 100 by default)", linspace),
     pure("rand", 0, VARIADIC, "rand(n), rand(r, c): uniform random numbers in (0, 1); seed with rng", rand),
     pure("randn", 0, VARIADIC, "randn(n), randn(r, c): standard normal random numbers; seed with rng", randn),
@@ -101,18 +104,21 @@ fn eye(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     Ok(Value::from_array(a).into())
 }
 
-fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-    let a = f64_arg(args, 0, "linspace")?;
-    let b = f64_arg(args, 1, "linspace")?;
-    let n = match args.get(2) {
-        Some(v) => v.to_f64("linspace: n")?.floor().max(0.0),
-        None => 100.0,
+/// The number of points of `linspace`/`logspace` (fractions drop).
+fn point_count(v: Option<&Value>, default: f64, func: &str) -> EvalResult<usize> {
+    let n = match v {
+        Some(v) => v.to_f64(&format!("{func}: n"))?.floor().max(0.0),
+        None => default,
     };
     if n > super::super::index::MAX_ELEMENTS as f64 {
-        return Err(invalid("linspace: too many points"));
+        return Err(invalid(format!("{func}: too many points")));
     }
-    let n = n as usize;
-    let data: Vec<f64> = (0..n)
+    Ok(n as usize)
+}
+
+/// `n` equally spaced points from `a` to `b`, the last exactly `b`.
+fn spaced(a: f64, b: f64, n: usize) -> Vec<f64> {
+    (0..n)
         .map(|k| {
             if n == 1 || k == n - 1 {
                 b
@@ -120,8 +126,115 @@ fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
                 a + (b - a) * k as f64 / (n - 1) as f64
             }
         })
+        .collect()
+}
+
+fn linspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let a = f64_arg(args, 0, "linspace")?;
+    let b = f64_arg(args, 1, "linspace")?;
+    let n = point_count(args.get(2), 100.0, "linspace")?;
+    Ok(Value::row(spaced(a, b, n)).into())
+}
+
+fn logspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let a = f64_arg(args, 0, "logspace")?;
+    let b = f64_arg(args, 1, "logspace")?;
+    // MATLAB: an upper end of exactly pi means the points end at pi.
+    let b = if b == std::f64::consts::PI {
+        b.log10()
+    } else {
+        b
+    };
+    let n = point_count(args.get(2), 50.0, "logspace")?;
+    Ok(Value::row(spaced(a, b, n).into_iter().map(|e| 10f64.powf(e)).collect()).into())
+}
+
+/// The sizes `sz` of `sub2ind`/`ind2sub`: positive whole numbers.
+fn index_dims(v: &Value, func: &str) -> EvalResult<Vec<usize>> {
+    let dims = v.to_f64_vec(&format!("{func}'s sizes"))?;
+    if dims.is_empty()
+        || dims
+            .iter()
+            .any(|d| !(d.fract() == 0.0 && *d >= 0.0 && *d <= 1e15))
+    {
+        return Err(invalid(format!(
+            "{func}: the sizes must be non-negative whole numbers, e.g. [3 4]"
+        )));
+    }
+    Ok(dims.into_iter().map(|d| d as usize).collect())
+}
+
+fn sub2ind(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    let dims = index_dims(&args[0], "sub2ind")?;
+    let subs: Vec<Vec<f64>> = args[1..]
+        .iter()
+        .map(|a| a.to_f64_vec("sub2ind's subscripts"))
+        .collect::<EvalResult<_>>()?;
+    let count = subs[0].len();
+    if subs.iter().any(|s| s.len() != count) {
+        return Err(invalid("sub2ind: all subscripts must be the same size"));
+    }
+    let shape = args[1].size();
+    let mut out = Vec::with_capacity(count);
+    for k in 0..count {
+        let mut index = 0usize;
+        let mut stride = 1usize;
+        for (d, s) in subs.iter().enumerate() {
+            // Subscripts past the sizes given count against a size of 1,
+            // except the last, which spans whatever remains.
+            let size = match (d + 1 == subs.len(), dims.get(d..)) {
+                (true, Some(rest)) if !rest.is_empty() => rest.iter().product(),
+                _ => dims.get(d).copied().unwrap_or(1),
+            };
+            let v = s[k];
+            if !(v.fract() == 0.0 && v >= 1.0 && v <= size as f64) {
+                return Err(invalid(format!(
+                    "sub2ind: index out of range (subscript {} is {v}, size {size})",
+                    d + 1
+                )));
+            }
+            index += (v as usize - 1) * stride;
+            stride = stride.saturating_mul(size);
+        }
+        out.push((index + 1) as f64);
+    }
+    Ok(Value::from_array(Array::new(shape.0, shape.1, out)).into())
+}
+
+fn ind2sub(_: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+    let dims = index_dims(&args[0], "ind2sub")?;
+    let ind = args[1].to_f64_vec("ind2sub's indices")?;
+    let shape = args[1].size();
+    let outs = nargout.max(1);
+    // The sizes as the outputs see them: the last spans the rest.
+    let mut sizes: Vec<usize> = (0..outs)
+        .map(|d| dims.get(d).copied().unwrap_or(1))
         .collect();
-    Ok(Value::row(data).into())
+    if outs <= dims.len() {
+        sizes[outs - 1] = dims[outs - 1..].iter().product();
+    }
+    let total: usize = dims.iter().product();
+    let mut columns = vec![Vec::with_capacity(ind.len()); outs];
+    for &v in &ind {
+        if !(v.fract() == 0.0 && v >= 1.0 && v <= total as f64) {
+            return Err(invalid("ind2sub: index out of range"));
+        }
+        let mut rest = v as usize - 1;
+        for (d, col) in columns.iter_mut().enumerate() {
+            if d + 1 == outs {
+                col.push((rest + 1) as f64);
+            } else {
+                col.push((rest % sizes[d] + 1) as f64);
+                rest /= sizes[d];
+            }
+        }
+    }
+    Ok(Outputs::Many(
+        columns
+            .into_iter()
+            .map(|c| Value::from_array(Array::new(shape.0, shape.1, c)))
+            .collect(),
+    ))
 }
 
 /// xorshift64*: small, fast, and good enough for teaching examples.

@@ -200,7 +200,10 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
             return Ok(Value::str(text.trim()).into());
         }
         let digits = f.to_usize("num2str: precision")?.clamp(1, 17);
-        if a.is_scalar() && !a.is_complex() {
+        if a.is_complex() {
+            return Ok(one_or_rows(&complex_rows(&a, digits + 7, digits)).into());
+        }
+        if a.is_scalar() {
             return Ok(Value::str(&c_general(a.re()[0], digits, false)).into());
         }
         // A precision for a matrix: `%{p+7}.{p}g` per column (Octave).
@@ -208,14 +211,31 @@ fn num2str(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         return Ok(one_or_rows(&rows_of(&a, cell)).into());
     }
     if a.is_complex() {
-        let parts: Vec<String> = (0..a.len())
-            .map(|k| {
-                let c = a.get_c(k);
-                let sign = if c.im < 0.0 { '-' } else { '+' };
-                format!("{}{sign}{}i", num_scalar(c.re), num_scalar(c.im.abs()))
-            })
-            .collect();
-        return Ok(Value::str(&parts.join("  ")).into());
+        // Octave's num2str.m: one field width from the largest part.
+        let largest = a
+            .re()
+            .iter()
+            .chain(a.im().unwrap_or(&[]))
+            .filter(|x| x.is_finite())
+            .fold(0.0f64, |m, x| m.max(x.abs()));
+        let magnitude = if largest > 0.0 {
+            largest.log10().floor() as i64
+        } else {
+            0
+        };
+        let integers = a
+            .re()
+            .iter()
+            .chain(a.im().unwrap_or(&[]))
+            .all(|x| !x.is_finite() || x.fract() == 0.0);
+        let rows = if integers {
+            let d = (magnitude + 3).max(1) as usize;
+            complex_rows(&a, d, d)
+        } else {
+            let d = (magnitude + 5).clamp(5, 16) as usize;
+            complex_rows(&a, d + 7, d)
+        };
+        return Ok(one_or_rows(&rows).into());
     }
     if a.is_scalar() {
         return Ok(Value::str(&num_scalar(a.re()[0])).into());
@@ -270,6 +290,55 @@ fn rows_of(a: &super::super::array::Array, cell: impl Fn(f64) -> String) -> Vec<
     let lines: Vec<String> = (0..a.rows())
         .map(|r| (0..a.cols()).map(|c| cell(a.at(r, c))).collect())
         .collect();
+    trim_common(lines)
+}
+
+/// Complex elements as Octave's num2str.m prints them: the real part as
+/// `%{w}.{d}g`, the imaginary part as `%-+{w}.{d}g`, then `i`, with the
+/// padding before each `i` moved after it.
+fn complex_rows(a: &super::super::array::Array, width: usize, digits: usize) -> Vec<String> {
+    let lines: Vec<String> = (0..a.rows())
+        .map(|r| {
+            let mut line = String::new();
+            for c in 0..a.cols() {
+                let z = a.get_c(c * a.rows() + r);
+                line.push_str(&pad_left(c_general(z.re, digits, false), width));
+                let im = c_general(z.im, digits, false);
+                let im = if im.starts_with('-') {
+                    im
+                } else {
+                    format!("+{im}")
+                };
+                line.push_str(&format!("{im:<width$}"));
+                line.push('i');
+            }
+            // "( +)i" → "i$1".
+            let mut out = String::with_capacity(line.len());
+            let mut spaces = 0;
+            for ch in line.chars() {
+                match ch {
+                    ' ' => spaces += 1,
+                    'i' => {
+                        out.push('i');
+                        out.extend(std::iter::repeat_n(' ', spaces));
+                        spaces = 0;
+                    }
+                    other => {
+                        out.extend(std::iter::repeat_n(' ', spaces));
+                        spaces = 0;
+                        out.push(other);
+                    }
+                }
+            }
+            out.extend(std::iter::repeat_n(' ', spaces));
+            out
+        })
+        .collect();
+    trim_common(lines)
+}
+
+/// Remove the blank columns common to all lines from both ends.
+fn trim_common(lines: Vec<String>) -> Vec<String> {
     let lead = lines
         .iter()
         .map(|l| l.len() - l.trim_start().len())
