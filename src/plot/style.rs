@@ -21,15 +21,16 @@ pub const COLOR_ORDER: [Color; 7] = [
 ];
 
 impl Color {
-    /// The colour of a one-letter code (`r g b c m y k w`).
+    /// The colour of a one-letter code (`r g b c m y k w`): MATLAB's
+    /// LineSpec values (`'g'` is `[0 1 0]`, `'y'` is `[1 1 0]`, ...).
     pub fn from_letter(c: char) -> Option<Color> {
         Some(match c {
             'r' => Color(255, 0, 0),
-            'g' => Color(0, 160, 0),
+            'g' => Color(0, 255, 0),
             'b' => Color(0, 0, 255),
-            'c' => Color(0, 190, 190),
-            'm' => Color(200, 0, 200),
-            'y' => Color(230, 200, 0),
+            'c' => Color(0, 255, 255),
+            'm' => Color(255, 0, 255),
+            'y' => Color(255, 255, 0),
             'k' => Color(0, 0, 0),
             'w' => Color(255, 255, 255),
             _ => return None,
