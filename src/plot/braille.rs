@@ -87,17 +87,16 @@ fn panel(ax: &Axes, color: bool) -> String {
             }
         }
     };
-    let xs = range::finite_bounds(ax.series.iter().flat_map(|s| s.x.iter()), ax.xscale);
-    let ys = range::finite_bounds(ax.series.iter().flat_map(|s| s.y.iter()), ax.yscale);
-    let (xlo, xhi) = range::axis_range(xs, ax.xscale, ax.xlim);
-    let (ylo, yhi) = range::axis_range(ys, ax.yscale, ax.ylim);
+    let [xlo, xhi, ylo, yhi] = ax.limits();
     let (w, h) = ((COLS * 2 - 1) as f64, (ROWS * 4 - 1) as f64);
+    // In halves: `hi - lo` overflows for ranges near ±1.8e308.
+    let frac = |v: f64, lo: f64, hi: f64, s: Scale| {
+        let (v, lo, hi) = (tf(v, s) / 2.0, tf(lo, s) / 2.0, tf(hi, s) / 2.0);
+        (v - lo) / (hi - lo)
+    };
     let map = |x: f64, y: f64| {
-        let px =
-            (tf(x, ax.xscale) - tf(xlo, ax.xscale)) / (tf(xhi, ax.xscale) - tf(xlo, ax.xscale)) * w;
-        let py = h
-            - (tf(y, ax.yscale) - tf(ylo, ax.yscale)) / (tf(yhi, ax.yscale) - tf(ylo, ax.yscale))
-                * h;
+        let px = frac(x, xlo, xhi, ax.xscale) * w;
+        let py = h - frac(y, ylo, yhi, ax.yscale) * h;
         (px, py)
     };
     let mut canvas = Canvas::new();
@@ -116,8 +115,9 @@ fn panel(ax: &Axes, color: bool) -> String {
             last = Some(p);
         }
     }
-    let label =
-        |v: f64, lo: f64, hi: f64, s: Scale| range::tick_label(v, range::nice_step(hi - lo, 6), s);
+    let label = |v: f64, lo: f64, hi: f64, s: Scale| {
+        range::tick_label(v, range::nice_step(range::width(lo, hi), 6), s)
+    };
     let (ytop, ybot) = (
         label(yhi, ylo, yhi, ax.yscale),
         label(ylo, ylo, yhi, ax.yscale),

@@ -6,6 +6,7 @@
 //! order advancing per series, `subplot` cells. It must not draw anything;
 //! `render` and `braille` read what is here.
 
+use super::range::{axis_range, finite_bounds};
 use super::style::{Color, Style, COLOR_ORDER};
 
 /// How a series is drawn.
@@ -99,6 +100,9 @@ pub struct Legend {
     pub location: LegendLocation,
 }
 
+/// The least and greatest value an axis can show, if any.
+pub type Bounds = Option<(f64, f64)>;
+
 /// One set of axes: a panel of a figure.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Axes {
@@ -187,6 +191,26 @@ impl Axes {
             label,
             kind,
         });
+    }
+
+    /// The finite data bounds each axis can show (positive ones on a log
+    /// axis); a stem plot's y bounds include the zero its stems rise from.
+    pub fn data_bounds(&self) -> (Bounds, Bounds) {
+        let xs = finite_bounds(self.series.iter().flat_map(|s| s.x.iter()), self.xscale);
+        let mut ys = finite_bounds(self.series.iter().flat_map(|s| s.y.iter()), self.yscale);
+        if self.yscale == Scale::Linear && self.series.iter().any(|s| s.kind == SeriesKind::Stem) {
+            ys = ys.map(|(a, b)| (a.min(0.0), b.max(0.0)));
+        }
+        (xs, ys)
+    }
+
+    /// The limits as drawn, `[xmin xmax ymin ymax]` (what `v = axis`
+    /// returns), before `axis equal` widens one of them to the box.
+    pub fn limits(&self) -> [f64; 4] {
+        let (xs, ys) = self.data_bounds();
+        let (a, b) = axis_range(xs, self.xscale, self.xlim);
+        let (c, d) = axis_range(ys, self.yscale, self.ylim);
+        [a, b, c, d]
     }
 
     /// Whether nothing was drawn or labelled here.

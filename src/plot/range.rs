@@ -42,8 +42,39 @@ pub fn nice_step(span: f64, target: usize) -> f64 {
     nice * mag
 }
 
+/// `hi - lo`, or the largest float when that overflows (data near
+/// ±1.8e308), so that steps and ticks stay finite.
+pub fn width(lo: f64, hi: f64) -> f64 {
+    let w = hi - lo;
+    if w.is_finite() {
+        w
+    } else {
+        f64::MAX
+    }
+}
+
 /// The range an axis shows, from the data bounds and the limit mode.
+/// Always finite, increasing, and positive on a log axis.
 pub fn axis_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f64, f64) {
+    let (a, b) = unclamped_range(data, scale, limits);
+    let (a, b) = (a.clamp(-f64::MAX, f64::MAX), b.clamp(-f64::MAX, f64::MAX));
+    if a < b {
+        (a, b)
+    } else {
+        // Only when rounding ate the difference (spans near 1e-308).
+        let (up, down) = match scale {
+            Scale::Linear => (a + a.abs().max(1.0), a - a.abs().max(1.0)),
+            Scale::Log => (a * 10.0, a / 10.0),
+        };
+        if up.is_finite() {
+            (a, up)
+        } else {
+            (down, a)
+        }
+    }
+}
+
+fn unclamped_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f64, f64) {
     if let Limits::Manual(a, b) = limits {
         if a < b && (scale == Scale::Linear || a > 0.0) {
             return (a, b);
@@ -65,10 +96,14 @@ pub fn axis_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f6
             if limits == Limits::Tight {
                 return (lo, hi);
             }
-            let step = nice_step(hi - lo, 6);
+            let step = nice_step(width(lo, hi), 6);
             let a = (lo / step + 1e-9).floor() * step;
             let b = (hi / step - 1e-9).ceil() * step;
-            (a, b)
+            // Rounding outwards past the largest float keeps the data end.
+            (
+                if a.is_finite() { a } else { lo },
+                if b.is_finite() { b } else { hi },
+            )
         }
         Scale::Log => {
             let (llo, lhi) = (lo.log10(), hi.log10());
@@ -81,6 +116,11 @@ pub fn axis_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f6
                 a -= 1.0;
                 b += 1.0;
             }
+            // 10^-324 is 0 and 10^309 is Inf: stay inside the floats.
+            let (a, b) = (a.max(-323.0), b.min(308.0));
+            if b <= a {
+                return (lo, hi.max(lo * 10.0));
+            }
             (10f64.powf(a), 10f64.powf(b))
         }
     }
@@ -90,22 +130,26 @@ pub fn axis_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f6
 pub fn ticks(lo: f64, hi: f64, scale: Scale) -> Vec<f64> {
     match scale {
         Scale::Linear => {
-            let step = nice_step(hi - lo, 6);
-            let first = (lo / step - 1e-9).ceil() as i64;
-            let last = (hi / step + 1e-9).floor() as i64;
-            if last < first || last - first > 100 {
+            let step = nice_step(width(lo, hi), 6);
+            // Counted in floats first: far from zero, `lo / step` does not
+            // fit an integer, and a wrapped count would be endless.
+            let first = (lo / step - 1e-9).ceil();
+            let last = (hi / step + 1e-9).floor();
+            if !(first.is_finite() && last.is_finite()) || last < first || last - first > 100.0 {
                 return vec![lo, hi];
             }
+            let (first, last) = (first as i64, last as i64);
             (first..=last)
                 .map(|k| snap(k as f64 * step, step))
+                .filter(|v| v.is_finite())
                 .collect()
         }
         Scale::Log => {
-            let a = (lo.log10() - 1e-9).ceil() as i64;
-            let b = (hi.log10() + 1e-9).floor() as i64;
-            if b < a {
+            let (a, b) = ((lo.log10() - 1e-9).ceil(), (hi.log10() + 1e-9).floor());
+            if !(a.is_finite() && b.is_finite()) || b < a {
                 return vec![lo, hi];
             }
+            let (a, b) = (a as i64, b as i64);
             let every = ((b - a) / 8 + 1).max(1);
             (a..=b)
                 .filter(|k| (k - a) % every == 0)
@@ -240,6 +284,28 @@ mod tests {
         assert_eq!(tick_label(2e-5, 1e-5, Scale::Linear), "2×10⁻⁵");
         assert_eq!(ticks(1e-3, 1e2, Scale::Log).len(), 6);
         assert_eq!(ticks(1e-30, 1e30, Scale::Log).len(), 8);
+    }
+
+    #[test]
+    fn extreme_ranges_stay_finite() {
+        // Data across nearly all floats: the span overflows.
+        let (a, b) = axis_range(Some((-1.7e308, 1.7e308)), Scale::Linear, Limits::Auto);
+        assert!(a.is_finite() && b.is_finite() && a <= -1.7e308 && b >= 1.7e308);
+        let t = ticks(a, b, Scale::Linear);
+        assert!(!t.is_empty() && t.len() <= 101 && t.iter().all(|v| v.is_finite()));
+        // A constant at the top of the floats.
+        let (a, b) = axis_range(Some((f64::MAX, f64::MAX)), Scale::Linear, Limits::Auto);
+        assert!(a.is_finite() && b.is_finite() && a < b);
+        let (a, b) = axis_range(Some((f64::MAX, f64::MAX)), Scale::Log, Limits::Auto);
+        assert!(a.is_finite() && b.is_finite() && 0.0 < a && a < b);
+        // The smallest denormal on a log axis: 10^-324 would be 0.
+        let (a, b) = axis_range(Some((5e-324, 1.0)), Scale::Log, Limits::Auto);
+        assert!(a > 0.0 && a <= 5e-324 * 10.0 && b == 1.0, "{a} {b}");
+        let (a, b) = axis_range(Some((5e-324, 5e-324)), Scale::Log, Limits::Auto);
+        assert!(a > 0.0 && b > a);
+        let (a, b) = axis_range(Some((1e308, 1.7e308)), Scale::Log, Limits::Auto);
+        assert!(b.is_finite() && a < b);
+        assert_eq!(ticks(0.0, 1.0, Scale::Log), vec![0.0, 1.0]);
     }
 
     #[test]

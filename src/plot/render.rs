@@ -186,32 +186,37 @@ impl AxisMap {
 
     fn px(&self, v: f64) -> f64 {
         let (a, b) = (self.t(self.lo), self.t(self.hi));
-        self.p0 + (self.t(v) - a) / (b - a) * (self.p1 - self.p0)
+        // In halves: `b - a` overflows for ranges near ±1.8e308.
+        let f = (self.t(v) / 2.0 - a / 2.0) / (b / 2.0 - a / 2.0);
+        self.p0 + f * (self.p1 - self.p0)
     }
 }
 
 /// Both axes' ranges as drawn.
 fn ranges(ax: &Axes, plot: Rect) -> (AxisMap, AxisMap) {
-    let xs = range::finite_bounds(ax.series.iter().flat_map(|s| s.x.iter()), ax.xscale);
-    let mut ys = range::finite_bounds(ax.series.iter().flat_map(|s| s.y.iter()), ax.yscale);
-    if ax.yscale == Scale::Linear && ax.series.iter().any(|s| s.kind == SeriesKind::Stem) {
-        ys = ys.map(|(a, b)| (a.min(0.0), b.max(0.0)));
-    }
-    let (mut xlo, mut xhi) = range::axis_range(xs, ax.xscale, ax.xlim);
-    let (mut ylo, mut yhi) = range::axis_range(ys, ax.yscale, ax.ylim);
+    let [mut xlo, mut xhi, mut ylo, mut yhi] = ax.limits();
     if ax.equal && ax.xscale == Scale::Linear && ax.yscale == Scale::Linear {
         // One data unit as many pixels on both axes: widen the axis that
-        // has fewer pixels per unit's span.
+        // has fewer pixels per unit's span (in halves, and clamped, so
+        // that ranges near ±1.8e308 stay finite).
         let (pw, ph) = (plot.x1 - plot.x0, plot.y1 - plot.y0);
-        let (ux, uy) = ((xhi - xlo) / pw, (yhi - ylo) / ph);
+        let (ux, uy) = (range::width(xlo, xhi) / pw, range::width(ylo, yhi) / ph);
+        let widen = |lo: f64, hi: f64, half: f64| {
+            let mid = lo / 2.0 + hi / 2.0;
+            let (a, b) = (
+                (mid - half).clamp(-f64::MAX, f64::MAX),
+                (mid + half).clamp(-f64::MAX, f64::MAX),
+            );
+            if a < b {
+                (a, b)
+            } else {
+                (lo, hi)
+            }
+        };
         if ux > uy {
-            let mid = (ylo + yhi) / 2.0;
-            let half = ux * ph / 2.0;
-            (ylo, yhi) = (mid - half, mid + half);
+            (ylo, yhi) = widen(ylo, yhi, ux * ph / 2.0);
         } else {
-            let mid = (xlo + xhi) / 2.0;
-            let half = uy * pw / 2.0;
-            (xlo, xhi) = (mid - half, mid + half);
+            (xlo, xhi) = widen(xlo, xhi, uy * pw / 2.0);
         }
     }
     (
@@ -408,10 +413,11 @@ fn step_of(ticks: &[f64]) -> f64 {
 
 /// 2·10^k … 9·10^k inside the range: the light lines of a log grid.
 fn minor_log_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-    if b - a > 12 {
+    let (a, b) = (lo.log10().floor(), hi.log10().ceil());
+    if !(a.is_finite() && b.is_finite()) || b - a > 12.0 {
         return Vec::new();
     }
+    let (a, b) = (a as i32, b as i32);
     (a..b)
         .flat_map(|k| (2..10).map(move |m| m as f64 * 10f64.powi(k)))
         .filter(|v| *v > lo && *v < hi)

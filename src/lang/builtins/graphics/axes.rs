@@ -133,12 +133,7 @@ pub(super) fn grid(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Output
 
 /// The limits as drawn, for `v = axis` / `xlim`.
 fn limits_now(ax: &Axes) -> [f64; 4] {
-    use crate::plot::range::{axis_range, finite_bounds};
-    let xs = finite_bounds(ax.series.iter().flat_map(|s| s.x.iter()), ax.xscale);
-    let ys = finite_bounds(ax.series.iter().flat_map(|s| s.y.iter()), ax.yscale);
-    let (a, b) = axis_range(xs, ax.xscale, ax.xlim);
-    let (c, d) = axis_range(ys, ax.yscale, ax.ylim);
-    [a, b, c, d]
+    ax.limits()
 }
 
 fn limit_pair(v: &Value, func: &str) -> EvalResult<Limits> {
