@@ -9,7 +9,7 @@
 use super::figure::{Axes, Figure, Scale};
 use super::range;
 use super::style::{Color, LineKind};
-use super::tex::to_unicode;
+use super::tex;
 
 /// Width of one panel, in character cells.
 pub const COLS: usize = 64;
@@ -20,7 +20,7 @@ pub const ROWS: usize = 16;
 pub fn render(fig: &Figure, color: bool) -> String {
     let mut out = String::new();
     if let Some(t) = &fig.title {
-        out.push_str(&to_unicode(t));
+        out.push_str(&tex::label(t));
         out.push('\n');
     }
     for ax in &fig.axes {
@@ -125,7 +125,7 @@ fn panel(ax: &Axes, color: bool) -> String {
     let margin = ytop.chars().count().max(ybot.chars().count());
     let mut out = String::new();
     if let Some(t) = &ax.title {
-        out.push_str(&format!("{:margin$}  {}\n", "", to_unicode(t)));
+        out.push_str(&format!("{:margin$}  {}\n", "", tex::label(t)));
     }
     for row in 0..ROWS {
         let tag = match row {
@@ -160,18 +160,18 @@ fn panel(ax: &Axes, color: bool) -> String {
     out.push_str(&format!("{:margin$}  {xl}{:gap$}{xr}\n", "", ""));
     let mut foot = Vec::new();
     if let Some(x) = &ax.xlabel {
-        foot.push(format!("x: {}", to_unicode(x)));
+        foot.push(format!("x: {}", tex::label(x)));
     }
     if let Some(y) = &ax.ylabel {
-        foot.push(format!("y: {}", to_unicode(y)));
+        foot.push(format!("y: {}", tex::label(y)));
     }
     let entries = ax.legend_entries();
     if !entries.is_empty() {
         let items: Vec<String> = entries
             .iter()
             .map(|(l, k)| match (color, ax.series.get(*k)) {
-                (true, Some(s)) => format!("{}━━\x1b[0m {}", ansi(s.color), to_unicode(l)),
-                _ => to_unicode(l),
+                (true, Some(s)) => format!("{}━━\x1b[0m {}", ansi(s.color), tex::label(l)),
+                _ => tex::label(l),
             })
             .collect();
         foot.push(items.join("  "));

@@ -20,7 +20,7 @@ use plotters::style::{FontStyle, FontTransform, RGBColor, ShapeStyle};
 use super::figure::{cell_rect, Axes, Figure, LegendLocation, Limits, Scale, SeriesKind};
 use super::range;
 use super::style::{Color as PlotColor, LineKind, Marker};
-use super::tex::to_unicode;
+use super::tex;
 use super::PlotError;
 
 const FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans-subset.ttf");
@@ -127,7 +127,7 @@ fn draw_figure<DB: DrawingBackend>(
     let mut top = 0i32;
     if let Some(title) = &fig.title {
         let style = font(20).pos(Pos::new(HPos::Center, VPos::Top));
-        root.draw_text(&to_unicode(title), &style, (w as i32 / 2, 8))
+        root.draw_text(&tex::label(title), &style, (w as i32 / 2, 8))
             .map_err(render_error)?;
         top = 36;
     }
@@ -333,11 +333,11 @@ fn draw_axes<DB: DrawingBackend>(
     let mid_y = (plot.y0 + plot.y1) / 2.0;
     if let Some(text) = &ax.xlabel {
         let style = font(15).pos(Pos::new(HPos::Center, VPos::Top));
-        root.draw_text(&to_unicode(text), &style, to_px((mid_x, plot.y1 + 26.0)))
+        root.draw_text(&tex::label(text), &style, to_px((mid_x, plot.y1 + 26.0)))
             .map_err(e)?;
     }
     if let Some(text) = &ax.ylabel {
-        let text = to_unicode(text);
+        let text = tex::label(text);
         if raster {
             vertical_raster_text(root, &text, 15, (panel.x0 + 16.0, mid_y))?;
         } else {
@@ -350,14 +350,14 @@ fn draw_axes<DB: DrawingBackend>(
     }
     if let Some(text) = &ax.title {
         let style = font(17).pos(Pos::new(HPos::Center, VPos::Bottom));
-        root.draw_text(&to_unicode(text), &style, to_px((mid_x, plot.y0 - 8.0)))
+        root.draw_text(&tex::label(text), &style, to_px((mid_x, plot.y0 - 8.0)))
             .map_err(e)?;
     }
     for (x, y, text) in &ax.texts {
         let p = (xm.px(*x), ym.px(*y));
         if p.0.is_finite() && p.1.is_finite() && plot.contains(p) {
             let style = font(13).pos(Pos::new(HPos::Left, VPos::Center));
-            root.draw_text(&to_unicode(text), &style, to_px(p))
+            root.draw_text(&tex::label(text), &style, to_px(p))
                 .map_err(e)?;
         }
     }
@@ -725,7 +725,7 @@ fn legend_layout<DB: DrawingBackend>(
     let entries: Vec<(String, usize)> = ax
         .legend_entries()
         .into_iter()
-        .map(|(l, k)| (to_unicode(&l), k))
+        .map(|(l, k)| (tex::label(&l), k))
         .collect();
     if entries.is_empty() {
         return None;

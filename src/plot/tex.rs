@@ -11,6 +11,27 @@ pub fn to_unicode(text: &str) -> String {
     nested(text, 0)
 }
 
+/// The most characters a label shows: far more than fit across the widest
+/// figure, and few enough that a hostile label (a megabyte of text) costs
+/// nothing to lay out.
+pub const MAX_LABEL_CHARS: usize = 500;
+
+/// The text a label is drawn with: [`to_unicode`] of (at most the first
+/// few thousand characters of) `text`, cut to [`MAX_LABEL_CHARS`] with an
+/// ellipsis.
+pub fn label(text: &str) -> String {
+    let head: String = text.chars().take(8 * MAX_LABEL_CHARS).collect();
+    let cut = head.len() < text.len();
+    let shown = to_unicode(&head);
+    if shown.chars().count() > MAX_LABEL_CHARS || cut {
+        let mut short: String = shown.chars().take(MAX_LABEL_CHARS - 1).collect();
+        short.push('…');
+        short
+    } else {
+        shown
+    }
+}
+
 /// Groups nest at most this deep; deeper ones are shown as typed, so a
 /// hostile label cannot exhaust the stack.
 const MAX_DEPTH: usize = 16;
@@ -381,6 +402,19 @@ mod tests {
         assert_eq!(to_unicode("90^\\circ"), "90°");
         assert_eq!(to_unicode("$\\frac{F}{2\\sqrt{km}}$"), "F/2√(km)");
         assert_eq!(to_unicode("|H_{11}(\\omega)|"), "|H₁₁(ω)|");
+    }
+
+    #[test]
+    fn long_labels_are_cut() {
+        use super::{label, MAX_LABEL_CHARS};
+        assert_eq!(label("\\theta"), "θ");
+        assert_eq!(label("\\omega_n"), "ωₙ");
+        let long = label(&"ab".repeat(100_000));
+        assert_eq!(long.chars().count(), MAX_LABEL_CHARS);
+        assert!(long.ends_with('…'));
+        // Cut input: an ellipsis even if the converted head is short.
+        let fracs = label(&"\\frac{".repeat(100_000));
+        assert!(fracs.ends_with('…') && fracs.chars().count() <= MAX_LABEL_CHARS);
     }
 
     #[test]
