@@ -55,25 +55,28 @@ pub(super) fn gcf(ctx: &mut Ctx, _: &[Value], _: usize) -> EvalResult<Outputs> {
 }
 
 pub(super) fn subplot(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    // Whole numbers from 1; sizes past 32 are refused below, with the
+    // limit in the message.
     let whole = |v: &Value, what: &str| -> EvalResult<usize> {
         let n = v.to_f64(&format!("subplot's {what}"))?;
-        if n.fract() != 0.0 || !(1.0..=1000.0).contains(&n) {
+        if n.is_nan() || n.fract() != 0.0 || n < 1.0 {
             return Err(invalid(format!(
                 "subplot: the {what} must be a whole number from 1 (not {n})"
             )));
         }
-        Ok(n as usize)
+        Ok(n.min(1e9) as usize)
     };
     let (rows, cols, cells) = match args {
         [mnp] => {
-            // subplot(211): three digits.
+            // subplot(211): three digits, none of them 0.
             let v = whole(mnp, "panel code")?;
-            if !(111..=999).contains(&v) {
+            let digits = (v / 100, (v / 10) % 10, v % 10);
+            if !(111..=999).contains(&v) || digits.1 == 0 || digits.2 == 0 {
                 return Err(invalid(
-                    "subplot: use subplot(m, n, p), or three digits such as subplot(211)",
+                    "subplot: use subplot(m, n, p), or three digits from 1 to 9 such as subplot(211)",
                 ));
             }
-            (v / 100, (v / 10) % 10, vec![v % 10])
+            (digits.0, digits.1, vec![digits.2])
         }
         [m, n, p] => {
             let ps = p.to_f64_vec("subplot's panel")?;
@@ -309,6 +312,11 @@ pub(super) fn sgtitle(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Out
 }
 
 pub(super) fn text(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    if args[0].is_string() || args[1].is_string() {
+        return Err(invalid(
+            "text: give the position as numbers first, text(x, y, 'label')",
+        ));
+    }
     let x = args[0].to_f64("text's x")?;
     let y = args[1].to_f64("text's y")?;
     let s = label_text(&args[2], "text")?;

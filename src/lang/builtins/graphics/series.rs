@@ -190,9 +190,14 @@ fn parse(args: &[Value], func: &str) -> EvalResult<Vec<Line>> {
         };
         let mut style = Style::default();
         if let Some(s) = args.get(k) {
-            if s.is_string() && Style::is_spec(&s.to_str("a line spec")?) {
-                style = spec_of(s, func)?;
-                k += 1;
+            if s.is_string() {
+                let text = s.to_str("a line spec")?;
+                if Style::is_spec(&text) {
+                    style = spec_of(s, func)?;
+                    k += 1;
+                } else if !is_property(&text) && k + 1 == args.len() {
+                    return Err(neither(&text, func));
+                }
             }
         }
         lines.extend(group.into_iter().map(|(x, y)| Line {
@@ -210,15 +215,59 @@ fn real(a: &Array) -> Array {
     Array::new(a.rows(), a.cols(), a.re().to_vec())
 }
 
+/// The line properties `plot` and its family read (the last ones are
+/// accepted and ignored).
+const PROPERTIES: &[&str] = &[
+    "linewidth",
+    "markersize",
+    "color",
+    "linestyle",
+    "marker",
+    "displayname",
+    "markerfacecolor",
+    "markeredgecolor",
+    "linejoin",
+    "visible",
+    "tag",
+    "clipping",
+];
+
+fn is_property(name: &str) -> bool {
+    PROPERTIES.contains(&name.to_ascii_lowercase().as_str())
+}
+
+/// `plot(x, 'q')`: most likely a spec with a typo, not a property without
+/// its value; say which character is wrong.
+fn neither(text: &str, func: &str) -> super::super::super::error::EvalError {
+    let why = match Style::parse_spec(text) {
+        Err(e) => e.message,
+        Ok(_) => "a line spec has at most four characters".into(),
+    };
+    invalid(format!(
+        "{func}: '{text}' is neither a line spec nor a property: {why}"
+    ))
+}
+
 /// Name–value pairs that apply to every line of the call.
 fn properties(rest: &[Value], lines: &mut [Line], func: &str) -> EvalResult<()> {
-    if rest.len() % 2 != 0 {
-        let name = rest[rest.len() - 1]
-            .to_str("a property")
-            .unwrap_or_default();
-        return Err(invalid(format!(
-            "{func}: property '{name}' has no value (properties come in pairs, e.g. 'LineWidth', 2)"
-        )));
+    // A spec where a property name should be: plot(x, y, 'r', 'b').
+    for (k, v) in rest.iter().enumerate().step_by(2) {
+        let Ok(text) = v.to_str("a property") else {
+            continue;
+        };
+        if !is_property(&text) && Style::is_spec(&text) {
+            return Err(invalid(format!(
+                "{func}: the line spec '{text}' must follow the data it styles (one spec after each x, y pair)"
+            )));
+        }
+        if k + 1 == rest.len() {
+            if !is_property(&text) {
+                return Err(neither(&text, func));
+            }
+            return Err(invalid(format!(
+                "{func}: property '{text}' has no value (properties come in pairs, e.g. 'LineWidth', 2)"
+            )));
+        }
     }
     for pair in rest.chunks(2) {
         let name = pair[0].to_str("a property name").map_err(|_| {
@@ -251,14 +300,18 @@ fn properties(rest: &[Value], lines: &mut [Line], func: &str) -> EvalResult<()> 
             "linestyle" => {
                 let text = value.to_str("LineStyle")?;
                 let kind = LineKind::from_name(&text).ok_or_else(|| {
-                    invalid(format!("{func}: LineStyle '{text}' is not one of - -- : -. none"))
+                    invalid(format!(
+                        "{func}: LineStyle '{text}' is not one of - -- : -. none"
+                    ))
                 })?;
                 lines.iter_mut().for_each(|l| l.style.line = kind);
             }
             "marker" => {
                 let text = value.to_str("Marker")?;
                 let m = Marker::from_name(&text).ok_or_else(|| {
-                    invalid(format!("{func}: Marker '{text}' is not one of o + * . x s d ^ v > < p h none"))
+                    invalid(format!(
+                        "{func}: Marker '{text}' is not one of o + * . x s d ^ v > < p h none"
+                    ))
                 })?;
                 lines.iter_mut().for_each(|l| l.style.marker = m);
             }
@@ -266,11 +319,18 @@ fn properties(rest: &[Value], lines: &mut [Line], func: &str) -> EvalResult<()> 
                 let text = label_text(value, func)?;
                 lines.iter_mut().for_each(|l| l.label = Some(text.clone()));
             }
-            "markerfacecolor" | "markeredgecolor" | "linejoin" | "visible" | "tag" | "clipping" => {}
+            other if is_property(other) => {}
             _ => {
+                // A short unknown name may be a mistyped spec: say both.
+                let spec = match Style::parse_spec(&name) {
+                    Err(e) if name.chars().count() <= 4 => {
+                        format!("; as a line spec: {}", e.message)
+                    }
+                    _ => String::new(),
+                };
                 return Err(invalid(format!(
-                    "{func}: unknown property '{name}' (use LineWidth, MarkerSize, Color, LineStyle, Marker or DisplayName)"
-                )))
+                    "{func}: unknown property '{name}' (use LineWidth, MarkerSize, Color, LineStyle, Marker or DisplayName){spec}"
+                )));
             }
         }
     }
@@ -360,8 +420,28 @@ pub(super) fn loglog(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outp
     )
 }
 
+/// The arguments without MATLAB's `'filled'` flag (markers are drawn
+/// outlined either way).
+fn without_filled(args: &[Value]) -> Vec<Value> {
+    args.iter()
+        .filter(|v| {
+            !(v.is_string()
+                && v.to_str("an option")
+                    .is_ok_and(|t| t.eq_ignore_ascii_case("filled")))
+        })
+        .cloned()
+        .collect()
+}
+
 pub(super) fn stem(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
-    add(ctx, args, "stem", LIN, SeriesKind::Stem, false)
+    add(
+        ctx,
+        &without_filled(args),
+        "stem",
+        LIN,
+        SeriesKind::Stem,
+        false,
+    )
 }
 
 pub(super) fn stairs(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -370,6 +450,7 @@ pub(super) fn stairs(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outp
 
 pub(super) fn scatter(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     // scatter(x, y, sz, c): size and colour arguments are not line specs.
+    let args = &without_filled(args)[..];
     let cut = args.len().min(2);
     let (data_args, rest) = args.split_at(cut);
     let rest: Vec<Value> = rest
@@ -473,6 +554,12 @@ fn sample_function(it: &mut Interp, f: &Value, t: &[f64]) -> EvalResult<Vec<f64>
         let v = out
             .first()
             .ok_or_else(|| invalid("fplot: the function returned nothing"))?;
+        let n = v.to_array().map(|a| a.len()).unwrap_or(1);
+        if n > 1 {
+            return Err(invalid(format!(
+                "fplot: the function must give one value for each t, not {n} (at t = {tv})"
+            )));
+        }
         y.push(v.to_f64("fplot's function value").unwrap_or(f64::NAN));
     }
     Ok(y)
