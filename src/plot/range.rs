@@ -248,10 +248,7 @@ mod tests {
             axis_range(Some((0.0, 15.0)), Scale::Linear, Limits::Auto),
             (0.0, 15.0)
         );
-        assert_eq!(
-            axis_range(Some((3.0, 3.0)), Scale::Linear, Limits::Auto).0 < 3.0,
-            true
-        );
+        assert!(axis_range(Some((3.0, 3.0)), Scale::Linear, Limits::Auto).0 < 3.0);
         assert_eq!(
             axis_range(None, Scale::Linear, Limits::Manual(2.0, 1.0)),
             (0.0, 1.0)

@@ -507,7 +507,7 @@ fn dashes(run: &[(f64, f64)], pattern: &[f64]) -> Vec<Vec<(f64, f64)>> {
             let step = left.min(len);
             let f = step / len;
             let next = (a.0 + (b.0 - a.0) * f, a.1 + (b.1 - a.1) * f);
-            if phase % 2 == 0 {
+            if phase.is_multiple_of(2) {
                 if current.is_empty() {
                     current.push(a);
                 }
@@ -517,7 +517,7 @@ fn dashes(run: &[(f64, f64)], pattern: &[f64]) -> Vec<Vec<(f64, f64)>> {
             len -= step;
             left -= step;
             if left <= 1e-9 {
-                if phase % 2 == 0 && current.len() > 1 {
+                if phase.is_multiple_of(2) && current.len() > 1 {
                     out.push(std::mem::take(&mut current));
                 }
                 current.clear();

@@ -279,7 +279,7 @@ fn label_arg(args: &[Value], func: &str) -> EvalResult<String> {
     let Some(first) = args.first() else {
         return Err(invalid(format!("{func}: give the text")));
     };
-    if args.len() % 2 == 0 {
+    if args.len().is_multiple_of(2) {
         return Err(invalid(format!(
             "{func}: after the text, properties come in pairs ('FontSize', 12)"
         )));

@@ -96,7 +96,7 @@ pub(super) fn print(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outpu
 pub(super) fn exportgraphics(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let number = figure_number(&args[0], "exportgraphics")?;
     let file = args[1].to_str("exportgraphics's file name")?;
-    if args.len() % 2 != 0 {
+    if !args.len().is_multiple_of(2) {
         return Err(invalid(
             "exportgraphics: after the file name, options come in pairs ('Resolution', 300)",
         ));
