@@ -340,15 +340,12 @@ fn compare(
     let m = system.orders.len();
     let mut rest = vec![0.0; m];
     let rhs = Fallible(|t: f64, y: &[f64], dy: &mut [f64]| {
-        for i in 0..m {
-            let f = at(&system.forcing[i], t)
-                .filter(|v| v.is_finite())
-                .ok_or(Abort)?;
-            let mut acc = f;
+        for (i, (forcing, r)) in system.forcing.iter().zip(rest.iter_mut()).enumerate() {
+            let mut acc = at(forcing, t).filter(|v| v.is_finite()).ok_or(Abort)?;
             for (c, &v) in system.lower.row(i).iter().zip(y) {
                 acc -= c * v;
             }
-            rest[i] = acc;
+            *r = acc;
         }
         for j in 0..m {
             let (off, order) = (system.offsets[j], system.orders[j]);

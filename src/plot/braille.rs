@@ -77,16 +77,7 @@ fn ansi(c: Color) -> String {
 }
 
 fn panel(ax: &Axes, color: bool) -> String {
-    let tf = |v: f64, s: Scale| match s {
-        Scale::Linear => v,
-        Scale::Log => {
-            if v > 0.0 {
-                v.log10()
-            } else {
-                f64::NAN
-            }
-        }
-    };
+    let tf = |v: f64, s: Scale| s.position(v);
     let [xlo, xhi, ylo, yhi] = ax.limits();
     let (w, h) = ((COLS * 2 - 1) as f64, (ROWS * 4 - 1) as f64);
     // In halves: `hi - lo` overflows for ranges near ±1.8e308.

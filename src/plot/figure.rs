@@ -47,6 +47,18 @@ pub enum Scale {
     Log,
 }
 
+impl Scale {
+    /// Where `v` sits along the axis: itself, or its base-10 logarithm
+    /// (NaN for values a log axis cannot show).
+    pub fn position(self, v: f64) -> f64 {
+        match self {
+            Scale::Linear => v,
+            Scale::Log if v > 0.0 => v.log10(),
+            Scale::Log => f64::NAN,
+        }
+    }
+}
+
 /// How an axis range is chosen.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Limits {

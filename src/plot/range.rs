@@ -76,8 +76,17 @@ pub fn axis_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f6
 
 fn unclamped_range(data: Option<(f64, f64)>, scale: Scale, limits: Limits) -> (f64, f64) {
     if let Limits::Manual(a, b) = limits {
-        if a < b && (scale == Scale::Linear || a > 0.0) {
+        if a.is_finite() && b.is_finite() && a < b && (scale == Scale::Linear || a > 0.0) {
             return (a, b);
+        }
+        // `xlim([0 Inf])`: an infinite end follows the data, as in MATLAB.
+        if a < b && !(a.is_finite() && b.is_finite()) {
+            let (lo, hi) = unclamped_range(data, scale, Limits::Auto);
+            let lo = if a.is_finite() { a } else { lo };
+            let hi = if b.is_finite() { b } else { hi };
+            if lo < hi && (scale == Scale::Linear || lo > 0.0) {
+                return (lo, hi);
+            }
         }
     }
     let (lo, hi) = data.unwrap_or(match scale {
@@ -262,6 +271,26 @@ mod tests {
         assert_eq!(
             axis_range(Some((10.0, 10.0)), Scale::Log, Limits::Auto),
             (1.0, 100.0)
+        );
+    }
+
+    #[test]
+    fn an_infinite_limit_follows_the_data() {
+        // Data 1.2..7.9 widens to 0..8 (step 1, hand); [3 Inf] keeps the 3.
+        let data = Some((1.2, 7.9));
+        assert_eq!(axis_range(data, Scale::Linear, Limits::Auto), (0.0, 8.0));
+        assert_eq!(
+            axis_range(data, Scale::Linear, Limits::Manual(3.0, f64::INFINITY)),
+            (3.0, 8.0)
+        );
+        assert_eq!(
+            axis_range(data, Scale::Linear, Limits::Manual(f64::NEG_INFINITY, 5.0)),
+            (0.0, 5.0)
+        );
+        // An end past the data's other side cannot hold: automatic.
+        assert_eq!(
+            axis_range(data, Scale::Linear, Limits::Manual(9.0, f64::INFINITY)),
+            (0.0, 8.0)
         );
     }
 

@@ -172,16 +172,7 @@ struct AxisMap {
 
 impl AxisMap {
     fn t(&self, v: f64) -> f64 {
-        match self.scale {
-            Scale::Linear => v,
-            Scale::Log => {
-                if v > 0.0 {
-                    v.log10()
-                } else {
-                    f64::NAN
-                }
-            }
-        }
+        self.scale.position(v)
     }
 
     fn px(&self, v: f64) -> f64 {
@@ -532,6 +523,17 @@ fn dashes(run: &[(f64, f64)], pattern: &[f64]) -> Vec<Vec<(f64, f64)>> {
     out
 }
 
+/// On and off lengths (pixels) of a line style at stroke width `w`.
+fn dash_pattern(line: LineKind, w: f64) -> Vec<f64> {
+    let w = w.max(1.5);
+    match line {
+        LineKind::Dashed => vec![6.0 * w, 4.0 * w],
+        LineKind::Dotted => vec![w, 2.5 * w],
+        LineKind::DashDot => vec![6.0 * w, 3.0 * w, w, 3.0 * w],
+        LineKind::Solid | LineKind::None => Vec::new(),
+    }
+}
+
 fn draw_series<DB: DrawingBackend>(
     root: &Area<DB>,
     s: &super::Series,
@@ -555,17 +557,7 @@ fn draw_series<DB: DrawingBackend>(
         }
     } else if s.style.line != LineKind::None {
         let w = width as f64;
-        let pattern: &[f64] = match s.style.line {
-            LineKind::Dashed => &[6.0 * w.max(1.5), 4.0 * w.max(1.5)],
-            LineKind::Dotted => &[w.max(1.5), 2.5 * w.max(1.5)],
-            LineKind::DashDot => &[
-                6.0 * w.max(1.5),
-                3.0 * w.max(1.5),
-                w.max(1.5),
-                3.0 * w.max(1.5),
-            ],
-            _ => &[],
-        };
+        let pattern = dash_pattern(s.style.line, w);
         for run in &runs {
             // Clip each segment, joining consecutive visible pieces.
             let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
@@ -588,7 +580,7 @@ fn draw_series<DB: DrawingBackend>(
                 let parts = if pattern.is_empty() {
                     vec![piece]
                 } else {
-                    dashes(&piece, pattern)
+                    dashes(&piece, &pattern)
                 };
                 for part in parts {
                     let px: Vec<(i32, i32)> = part.into_iter().map(to_px).collect();
@@ -836,11 +828,19 @@ fn draw_legend<DB: DrawingBackend>(
         let y = r.y0 + 4.0 + LEGEND_ROW * (k as f64 + 0.5);
         let (a, b) = ((r.x0 + 8.0, y), (r.x0 + 38.0, y));
         if s.style.line != LineKind::None || s.kind == SeriesKind::Stem {
-            root.draw(&PathElement::new(
-                vec![to_px(a), to_px(b)],
-                rgb(s.color).stroke_width(stroke(s.style.width)),
-            ))
-            .map_err(e)?;
+            // The sample shows the line's own dashes.
+            let width = stroke(s.style.width);
+            let pattern = dash_pattern(s.style.line, f64::from(width));
+            let parts = if pattern.is_empty() || s.kind == SeriesKind::Stem {
+                vec![vec![a, b]]
+            } else {
+                dashes(&[a, b], &pattern)
+            };
+            for part in parts {
+                let px: Vec<(i32, i32)> = part.into_iter().map(to_px).collect();
+                root.draw(&PathElement::new(px, rgb(s.color).stroke_width(width)))
+                    .map_err(e)?;
+            }
         }
         if s.style.marker != Marker::None {
             let size = (s.style.marker_size * 96.0 / 72.0 / 2.0).clamp(1.5, 8.0);

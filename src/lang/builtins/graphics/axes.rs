@@ -147,7 +147,7 @@ fn limit_pair(v: &Value, func: &str) -> EvalResult<Limits> {
             "{func}: limits must be increasing, [a b] with a < b"
         ))),
         // -Inf or Inf: that end follows the data.
-        [_, _] => Ok(Limits::Auto),
+        [a, b] => Ok(Limits::Manual(*a, *b)),
         _ => Err(invalid(format!("{func}: give the limits as [a b]"))),
     }
 }

@@ -468,7 +468,7 @@ pub(super) fn line(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Output
 }
 
 /// How many points `fplot` samples.
-const FPLOT_POINTS: usize = 501;
+const FPLOT_POINTS: usize = 1001;
 
 pub(super) fn fplot(it: &mut Interp, args: Vec<Value>, _: usize) -> EvalResult<Outputs> {
     let f = &args[0];
