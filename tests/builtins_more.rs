@@ -526,6 +526,9 @@ fn log_spacing_and_index_conversion() {
     check_fails("sub2ind([3 4], 4, 1)", "");
     check_fails("ind2sub([3 4], 13)", "");
     check_fails("ind2sub([3 -4], 1)", "");
+    // Sizes whose product overflows an index are refused, not wrapped.
+    check_fails("sub2ind([1e15 1e15 1e15], 1, 1, 1)", "");
+    check_fails("ind2sub([1e15 1e15], 5)", "");
 }
 
 /// num2str of complex values, with and without a precision (GNU Octave 7).
