@@ -1168,6 +1168,7 @@ fn a_hundred_thousand_points_render_quickly_enough() {
     f.axes[0].legend = Some(odelab::plot::Legend {
         labels: vec!["sin".into()],
         location: LegendLocation::Best,
+        covered: 1,
     });
     let start = std::time::Instant::now();
     renders(&f, (800, 600));
@@ -1190,6 +1191,7 @@ fn the_legend_best_location_avoids_the_data() {
     f.axes[0].legend = Some(odelab::plot::Legend {
         labels: vec!["top".into()],
         location: LegendLocation::Best,
+        covered: 1,
     });
     let svg = render::svg(&f).expect("svg");
     // The legend's text sits in the lower half: its y coordinate is more
@@ -1283,4 +1285,38 @@ fn braille_frame_title_legend_and_colour() {
     let f = figs("subplot(2,1,1); plot(1:2); subplot(2,1,2); plot(2:-1:1)");
     let text = braille::render(&f.open()[0], false);
     assert_eq!(text.matches('└').count(), 2);
+}
+
+#[test]
+fn a_figure_call_in_a_long_loop_is_stopped_with_a_clear_error() {
+    // 1000 figures may be open; the 1001st is refused, reusing one is not.
+    let (_, err) =
+        odelab::session::eval_to_string("for k = 1:1000, figure; end; figure(1); plot(1:3)");
+    assert_eq!(err, None);
+    let (_, err) = odelab::session::eval_to_string("for k = 1:1001, figure; end");
+    let err = err.expect("an error");
+    assert!(err.contains("1000 figures are open already"), "{err}");
+    assert!(err.contains('^'), "{err}");
+}
+
+#[test]
+fn lines_added_after_legend_join_it_as_matlab_autoupdate_does() {
+    // MATLAB: legend('a') over two lines labels only the first; a line
+    // plotted later under hold gets 'data3' (or its DisplayName).
+    let mut interp = odelab::lang::Interp::new(Box::new(std::io::sink()));
+    odelab::session::run_source(
+        &mut interp,
+        "plot(1:3); hold on; plot(2:4); legend('a'); plot(3:5); plot(4:6, 'DisplayName', 'late')",
+    )
+    .expect("runs");
+    let ax = &interp.ctx.figures.open()[0].axes[0];
+    let entries: Vec<(String, usize)> = ax.legend_entries();
+    assert_eq!(
+        entries,
+        vec![
+            ("a".to_string(), 0),
+            ("data3".to_string(), 2),
+            ("late".to_string(), 3)
+        ]
+    );
 }

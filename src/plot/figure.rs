@@ -110,6 +110,10 @@ pub struct Legend {
     pub labels: Vec<String>,
     /// Where it goes.
     pub location: LegendLocation,
+    /// How many series there were when `legend` was called: later ones are
+    /// added as MATLAB's `AutoUpdate` adds them (their DisplayName, or
+    /// `dataN`).
+    pub covered: usize,
 }
 
 /// The least and greatest value an axis can show, if any.
@@ -245,12 +249,13 @@ impl Axes {
             .iter()
             .enumerate()
             .filter_map(|(k, s)| {
-                legend
-                    .labels
-                    .get(k)
-                    .cloned()
-                    .or_else(|| s.label.clone())
-                    .map(|l| (l, k))
+                let given = legend.labels.get(k).cloned().or_else(|| s.label.clone());
+                let label = if k < legend.covered {
+                    given
+                } else {
+                    given.or_else(|| Some(format!("data{}", k + 1)))
+                };
+                label.map(|l| (l, k))
             })
             .collect()
     }

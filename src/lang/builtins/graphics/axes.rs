@@ -29,7 +29,24 @@ pub(super) fn figure_number(v: &Value, func: &str) -> EvalResult<u32> {
     Ok(n as u32)
 }
 
+/// Most figures open at once: each is drawn to two files at the end of a
+/// run, and a `figure` call in a long loop is a mistake worth a clear
+/// error rather than thousands of files.
+pub const MAX_OPEN_FIGURES: usize = 1000;
+
 pub(super) fn figure(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
+    let opens_one = match args.first() {
+        Some(v) if !v.is_string() => {
+            let n = figure_number(v, "figure")?;
+            ctx.figures.get(n).is_none()
+        }
+        _ => true,
+    };
+    if opens_one && ctx.figures.open().len() >= MAX_OPEN_FIGURES {
+        return Err(invalid(format!(
+            "figure: {MAX_OPEN_FIGURES} figures are open already; close some (close all) or reuse one with figure(n)"
+        )));
+    }
     let number = match args.first() {
         Some(v) if !v.is_string() => {
             let n = figure_number(v, "figure")?;
@@ -395,7 +412,11 @@ pub(super) fn legend(ctx: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outp
             ..default_legend(ax)
         }
     } else {
-        Legend { labels, location }
+        Legend {
+            labels,
+            location,
+            covered: n,
+        }
     });
     if extra {
         ctx.warn("legend: Ignoring extra legend entries.");
@@ -413,6 +434,7 @@ fn default_legend(ax: &Axes) -> Legend {
             .map(|(k, s)| s.label.clone().unwrap_or_else(|| format!("data{}", k + 1)))
             .collect(),
         location: LegendLocation::Best,
+        covered: ax.series.len(),
     }
 }
 
