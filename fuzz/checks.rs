@@ -68,6 +68,14 @@ pub fn dsolve(data: &[u8]) {
     }
     if let Ok(out) = odelab::session::dsolve_command(&args, None, true, false) {
         let parsed: serde_json::Value = serde_json::from_str(out.trim()).expect("valid JSON");
-        assert!(parsed.get("solutions").is_some(), "{out}");
+        // One answer (`solutions`), or the regimes of a symbolic split,
+        // each with its condition and its own `solutions`.
+        let answers: Vec<&serde_json::Value> = match parsed.get("cases") {
+            Some(serde_json::Value::Array(cases)) => cases.iter().collect(),
+            _ => vec![&parsed],
+        };
+        for a in answers {
+            assert!(a.get("solutions").is_some_and(|s| s.is_object()), "{out}");
+        }
     }
 }
