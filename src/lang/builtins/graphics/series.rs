@@ -68,6 +68,29 @@ fn rows_of(a: &Array) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// The lines of matrix `m` that pair with a vector of `n` elements: its
+/// columns when it has `n` rows, otherwise its rows when it has `n`
+/// columns (MATLAB's rule; a square matrix pairs by columns).
+fn lines_matching(
+    m: &Array,
+    n: usize,
+    vector: &str,
+    matrix: &str,
+    func: &str,
+) -> EvalResult<Vec<Vec<f64>>> {
+    if m.rows() == n {
+        Ok(columns(m))
+    } else if m.cols() == n {
+        Ok(rows_of(m))
+    } else {
+        Err(invalid(format!(
+            "{func}: {vector} has {n} elements but {matrix} is {}×{}; one of {matrix}'s dimensions must match",
+            m.rows(),
+            m.cols()
+        )))
+    }
+}
+
 /// The lines of one `x, y` pair (MATLAB's rules for vectors and matrices).
 fn pair_lines(x: &Array, y: &Array, func: &str) -> EvalResult<Vec<(Vec<f64>, Vec<f64>)>> {
     if x.is_empty() && y.is_empty() {
@@ -87,33 +110,11 @@ fn pair_lines(x: &Array, y: &Array, func: &str) -> EvalResult<Vec<(Vec<f64>, Vec
             Ok(vec![(x.re().to_vec(), y.re().to_vec())])
         }
         (true, false) => {
-            let n = x.len();
-            let ys = if y.rows() == n {
-                columns(y)
-            } else if y.cols() == n {
-                rows_of(y)
-            } else {
-                return Err(invalid(format!(
-                    "{func}: x has {n} elements but y is {}×{}; one of y's dimensions must match",
-                    y.rows(),
-                    y.cols()
-                )));
-            };
+            let ys = lines_matching(y, x.len(), "x", "y", func)?;
             Ok(ys.into_iter().map(|c| (x.re().to_vec(), c)).collect())
         }
         (false, true) => {
-            let n = y.len();
-            let xs = if x.rows() == n {
-                columns(x)
-            } else if x.cols() == n {
-                rows_of(x)
-            } else {
-                return Err(invalid(format!(
-                    "{func}: y has {n} elements but x is {}×{}; one of x's dimensions must match",
-                    x.rows(),
-                    x.cols()
-                )));
-            };
+            let xs = lines_matching(x, y.len(), "y", "x", func)?;
             Ok(xs.into_iter().map(|c| (c, y.re().to_vec())).collect())
         }
         (false, false) => {
