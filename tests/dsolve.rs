@@ -428,3 +428,21 @@ fn resonance_is_found_when_the_frequency_is_written_another_way() {
         "y = F*t*sin(sqrt(k)*t/sqrt(m))/(2*sqrt(k)*sqrt(m)) + C1*cos(sqrt(k)*t/sqrt(m)) + C2*sin(sqrt(k)*t/sqrt(m))\n"
     );
 }
+
+#[test]
+fn an_equation_without_derivatives_is_not_taken_for_a_condition() {
+    // Found by the dsolve fuzzer: `-14*x - 4*y = 0` has no derivative, so
+    // it used to be read as a condition, and solving for the constants
+    // with a function of t took seconds before the verification refused
+    // the result. It is an error naming the argument now.
+    check_error(
+        &[
+            "Dx - 2*x - 4*y = 0",
+            "-14*x - 4*y = 0",
+            "Dy - 41*y = 0",
+            "x(0) = 1",
+        ],
+        "uses x at every t",
+    );
+    check_error(&["D2x + x = 0", "x = 1"], "such as x(0) = 1");
+}

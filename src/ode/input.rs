@@ -182,6 +182,16 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
         })?;
         if has_free_derivative(e) {
             out.equations.push(lowered);
+        } else if let Some(name) = unknown_at_every_point(&lowered, &unknowns, &var) {
+            // `-14*x - 4*y = 0`: no derivative, yet not a condition at a
+            // point either; solving it as a condition would be nonsense.
+            return Err(InputError {
+                message: format!(
+                    "this has no derivative, so it would be a condition, but it uses {name} at every {var}: a condition gives a value at a point, such as {name}(0) = 1 (algebraic equations are not supported; eliminate the unknown first)"
+                ),
+                arg: k,
+                span: Some(e.span),
+            });
         } else {
             out.conditions.push(lowered);
         }
@@ -194,6 +204,19 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
         });
     }
     Ok(out)
+}
+
+/// The first unknown that `e` uses as a function of the variable itself
+/// (`x(t)`), not at a point (`x(0)`).
+fn unknown_at_every_point(e: &Expr, unknowns: &[String], var: &str) -> Option<String> {
+    if let crate::cas::Node::Fun(f, _, arg) = e.node() {
+        if unknowns.iter().any(|u| u == &**f) && arg.as_symbol() == Some(var) {
+            return Some(f.to_string());
+        }
+    }
+    e.children()
+        .iter()
+        .find_map(|c| unknown_at_every_point(c, unknowns, var))
 }
 
 impl crate::diag::Report for InputError {
