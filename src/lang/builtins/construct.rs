@@ -149,7 +149,8 @@ fn logspace(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     Ok(Value::row(spaced(a, b, n).into_iter().map(|e| 10f64.powf(e)).collect()).into())
 }
 
-/// The sizes `sz` of `sub2ind`/`ind2sub`: positive whole numbers.
+/// The sizes `sz` of `sub2ind`/`ind2sub`: non-negative whole numbers
+/// whose product fits in an index.
 fn index_dims(v: &Value, func: &str) -> EvalResult<Vec<usize>> {
     let dims = v.to_f64_vec(&format!("{func}'s sizes"))?;
     if dims.is_empty()
@@ -161,7 +162,19 @@ fn index_dims(v: &Value, func: &str) -> EvalResult<Vec<usize>> {
             "{func}: the sizes must be non-negative whole numbers, e.g. [3 4]"
         )));
     }
-    Ok(dims.into_iter().map(|d| d as usize).collect())
+    let dims: Vec<usize> = dims.into_iter().map(|d| d as usize).collect();
+    // Their product is the number of elements: it must fit in an index
+    // (every later product of sizes is then safe).
+    if dims
+        .iter()
+        .try_fold(1usize, |p, &d| p.checked_mul(d))
+        .is_none_or(|p| p > 1 << 53)
+    {
+        return Err(invalid(format!(
+            "{func}: an array of these sizes is too large"
+        )));
+    }
+    Ok(dims)
 }
 
 fn sub2ind(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
