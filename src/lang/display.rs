@@ -112,10 +112,17 @@ fn layout(values: &[f64], fmt: Format, scalar: bool) -> Layout {
         }
         return Layout::Int { fw: fw as usize };
     }
-    let (ld_max, rd_max) = ld_rd(digits_of(max_abs), prec);
-    let (ld_min, rd_min) = ld_rd(digits_of(min_abs), prec);
-    let ld = ld_max.max(ld_min);
-    let rd = rd_max.max(rd_min);
+    fixed_or_exp(digits_of(max_abs), digits_of(min_abs), fmt)
+}
+
+/// Octave's choice for non-integers: digits before and after the point
+/// from the largest and smallest magnitudes' digit counts, in a field of
+/// `1 + ld + 1 + rd`; e-notation when that is too wide.
+fn fixed_or_exp(x_max: i32, x_min: i32, fmt: Format) -> Layout {
+    let prec = fmt.precision();
+    let (ld_max, rd_max) = ld_rd(x_max, prec);
+    let (ld_min, rd_min) = ld_rd(x_min, prec);
+    let (ld, rd) = (ld_max.max(ld_min), rd_max.max(rd_min));
     let fw = 1 + ld + 1 + rd;
     if fw >= fmt.max_width() {
         return Layout::Exp {
@@ -206,20 +213,7 @@ fn complex_matrix_layout(re: &[f64], im: &[f64], fmt: Format) -> Layout {
     let ((r_max, r_min), (i_max, i_min)) = (extent(re), extent(im));
     let x_max = digits_of(r_max).max(digits_of(i_max));
     let x_min = digits_of(r_min).max(digits_of(i_min));
-    let prec = fmt.precision();
-    let (ld_max, rd_max) = ld_rd(x_max, prec);
-    let (ld_min, rd_min) = ld_rd(x_min, prec);
-    let (ld, rd) = (ld_max.max(ld_min), rd_max.max(rd_min));
-    let fw = 1 + ld + 1 + rd;
-    if fw >= fmt.max_width() {
-        return Layout::Exp {
-            rd: (prec - 1) as usize,
-        };
-    }
-    Layout::Fixed {
-        fw: fw as usize,
-        rd: rd as usize,
-    }
+    fixed_or_exp(x_max, x_min, fmt)
 }
 
 fn complex_parts(re: f64, im: f64, lay_re: Layout, lay_im: Layout, pad: bool) -> String {
