@@ -111,7 +111,8 @@ fn constant(e: &Expr, what: &str) -> Result<f64, Skip> {
 }
 
 /// The span to integrate from `t0`, from the eigenvalues of the system's
-/// state matrix: about three periods of the slowest oscillation or five
+/// state matrix (for one ODE, the companion matrix of its characteristic
+/// polynomial): about three periods of the slowest oscillation or five
 /// time constants of the slowest decay, shorter when a mode grows (so
 /// that the solution stays representable), within [0.5, 20].
 fn span_from(state: &DMatrix<f64>, t0: f64) -> (f64, f64) {
@@ -134,26 +135,6 @@ fn span_from(state: &DMatrix<f64>, t0: f64) -> (f64, f64) {
         span = span.min(6.0 / growth);
     }
     (t0, t0 + span.clamp(0.5, 20.0))
-}
-
-/// [`span_from`] for one ODE with these coefficients (lowest order first).
-pub fn default_span(coeffs: &[f64], t0: f64) -> (f64, f64) {
-    let n = coeffs.len().saturating_sub(1);
-    let lead = coeffs.get(n).copied().unwrap_or(1.0);
-    if n == 0 || lead == 0.0 {
-        return span_from(&DMatrix::zeros(0, 0), t0);
-    }
-    // The companion matrix of the characteristic polynomial.
-    let c = DMatrix::from_fn(n, n, |i, j| {
-        if i + 1 == j {
-            1.0
-        } else if i == n - 1 {
-            -coeffs[j] / lead
-        } else {
-            0.0
-        }
-    });
-    span_from(&c, t0)
 }
 
 /// A linear system `Σ_j Σ_k c_ijk x_j^(k) = f_i` in first-order form:
@@ -493,14 +474,22 @@ mod tests {
         assert_eq!(e, Err(Skip::NotNumeric("C1".into())));
     }
 
+    /// The span chosen for one homogeneous ODE with these coefficients
+    /// (lowest order first), through the same state matrix as a check.
+    fn default_span(coeffs: &[i64], t0: f64) -> (f64, f64) {
+        let row: Vec<Expr> = coeffs.iter().map(|&c| Expr::int(c)).collect();
+        let system = FirstOrder::new(&[vec![row]], vec![Expr::int(0)]).unwrap();
+        span_from(&system.state_matrix(), t0)
+    }
+
     #[test]
     fn spans() {
         // x'' + 16x: period π/2, three periods.
-        let (_, b) = default_span(&[16.0, 0.0, 1.0], 0.0);
+        let (_, b) = default_span(&[16, 0, 1], 0.0);
         assert!((b - 1.5 * std::f64::consts::PI).abs() < 1e-9);
         // x' + x: five time constants.
-        assert_eq!(default_span(&[1.0, 1.0], 2.0), (2.0, 7.0));
+        assert_eq!(default_span(&[1, 1], 2.0), (2.0, 7.0));
         // x'' = 0: no time scale.
-        assert_eq!(default_span(&[0.0, 0.0, 1.0], 0.0), (0.0, 10.0));
+        assert_eq!(default_span(&[0, 0, 1], 0.0), (0.0, 10.0));
     }
 }
