@@ -5,7 +5,10 @@
 //! steps (loop iterations and calls), user-function recursion depth,
 //! expression nesting, terms of an expansion, the exponent an exact power
 //! may have (which bounds the bit length of exact numbers), array
-//! elements, and output bytes. There is one preset per mode —
+//! elements, output bytes, and memory (the bytes the thread allocated
+//! since the budget began, counted by the allocator of the
+//! `odelab-memory` crate, the one place that needs `unsafe`).
+//! There is one preset per mode —
 //! [`Limits::GENEROUS`] for the REPL and scripts (no clock, no step count;
 //! Ctrl-C stops them), [`Limits::GRADING`] for untrusted answers and
 //! scripts run with `--budget grading` — and [`within`] runs a closure
@@ -36,6 +39,11 @@ use std::time::{Duration, Instant};
 /// operation (which only asks [`expired`]) stops too.
 pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// Every allocation of the program is counted, per thread, so that a
+/// budget can bound memory (see the `odelab-memory` crate).
+#[global_allocator]
+static ALLOCATOR: odelab_memory::Counting = odelab_memory::Counting;
+
 /// How much a computation may spend. `None` means no limit.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Limits {
@@ -60,6 +68,9 @@ pub struct Limits {
     pub elements: usize,
     /// Bytes a script may print.
     pub output_bytes: Option<u64>,
+    /// Bytes the thread may allocate (net of frees) while the budget is
+    /// in force.
+    pub memory: Option<u64>,
 }
 
 impl Limits {
@@ -76,6 +87,7 @@ impl Limits {
         exponent: 10_000,
         elements: 1 << 28,
         output_bytes: None,
+        memory: Some(8 << 30),
     };
 
     /// Untrusted input: a student's answer, or a script run with
@@ -93,6 +105,7 @@ impl Limits {
         exponent: 1_000,
         elements: 1 << 22,
         output_bytes: Some(1 << 20),
+        memory: Some(256 << 20),
     };
 
     /// The preset called `name`, for the command line.
@@ -131,6 +144,7 @@ impl Limits {
             exponent: self.exponent.min(other.exponent),
             elements: self.elements.min(other.elements),
             output_bytes: least(self.output_bytes, other.output_bytes),
+            memory: least(self.memory, other.memory),
         }
     }
 }
@@ -159,6 +173,13 @@ pub enum Exhausted {
         /// The mode.
         mode: &'static str,
     },
+    /// Memory allocated.
+    Memory {
+        /// The allowance in bytes.
+        limit: u64,
+        /// The mode.
+        mode: &'static str,
+    },
     /// Ctrl-C.
     Interrupted,
 }
@@ -180,6 +201,9 @@ impl fmt::Display for Exhausted {
                 f,
                 "output larger than {limit} bytes (the {mode} budget); the rest was not printed"
             ),
+            Exhausted::Memory { limit, mode } => {
+                write!(f, "memory use above {} (the {mode} budget)", bytes(limit))
+            }
             Exhausted::Interrupted => write!(f, "Interrupted."),
         }
     }
@@ -197,6 +221,17 @@ fn seconds(d: Duration) -> String {
     }
 }
 
+/// `256 MiB`, `8 GiB`, `1000 bytes`.
+fn bytes(n: u64) -> String {
+    const UNITS: [(u64, &str); 3] = [(1 << 30, "GiB"), (1 << 20, "MiB"), (1 << 10, "KiB")];
+    for (size, unit) in UNITS {
+        if n >= size && n.is_multiple_of(size) {
+            return format!("{} {unit}", n / size);
+        }
+    }
+    format!("{n} bytes")
+}
+
 /// The state of the budget in force on this thread.
 #[derive(Clone, Copy)]
 struct State {
@@ -208,6 +243,8 @@ struct State {
     /// `batch - COUNTDOWN`, booked when it reaches zero.
     batch: u64,
     output: u64,
+    /// The thread's allocation count when the budget began.
+    memory_base: isize,
     hit: Option<Exhausted>,
 }
 
@@ -217,6 +254,7 @@ const UNLIMITED: State = State {
     steps: 0,
     batch: 0,
     output: 0,
+    memory_base: 0,
     hit: None,
 };
 
@@ -256,6 +294,14 @@ pub fn expired() -> bool {
             cell.set(s);
             return true;
         }
+        if let Some(limit) = s.limits.memory {
+            if memory_used(&s) > limit {
+                let mode = s.limits.mode;
+                hit(&mut s, Exhausted::Memory { limit, mode });
+                cell.set(s);
+                return true;
+            }
+        }
         let Some(deadline) = s.deadline else {
             return false;
         };
@@ -267,6 +313,14 @@ pub fn expired() -> bool {
         cell.set(s);
         true
     })
+}
+
+/// Bytes allocated (net) on this thread since the budget began.
+fn memory_used(s: &State) -> u64 {
+    odelab_memory::allocated()
+        .saturating_sub(s.memory_base)
+        .max(0)
+        .unsigned_abs() as u64
 }
 
 /// Count one interpreter step (a loop iteration or a call); an error once
@@ -310,7 +364,8 @@ fn book_steps() -> Result<(), Exhausted> {
             }
         }
         cell.set(s);
-        if s.deadline.is_some() && expired() {
+        let checked = s.deadline.is_some() || s.limits.memory.is_some();
+        if checked && expired() {
             return Err(exhausted().unwrap_or(Exhausted::Steps {
                 limit: s.steps,
                 mode,
@@ -318,11 +373,7 @@ fn book_steps() -> Result<(), Exhausted> {
         }
         // The next batch: until the clock is due or the steps run out.
         let to_limit = s.limits.steps.map_or(u64::MAX, |l| l - s.steps);
-        let to_clock = if s.deadline.is_some() {
-            CLOCK_EVERY - 1
-        } else {
-            u64::MAX
-        };
+        let to_clock = if checked { CLOCK_EVERY - 1 } else { u64::MAX };
         s.batch = to_limit.min(to_clock).min(u64::MAX / 2);
         COUNTDOWN.with(|c| c.set(s.batch));
         cell.set(s);
@@ -384,6 +435,10 @@ pub fn within<T>(limits: Limits, f: impl FnOnce() -> T) -> (T, Option<Exhausted>
             .limits
             .output_bytes
             .map(|l| l.saturating_sub(outer.output)),
+        memory: outer
+            .limits
+            .memory
+            .map(|l| l.saturating_sub(memory_used(&outer))),
         ..outer.limits
     };
     let mut limits = limits.tighten(left);
@@ -404,6 +459,7 @@ pub fn within<T>(limits: Limits, f: impl FnOnce() -> T) -> (T, Option<Exhausted>
             steps: 0,
             batch: 0,
             output: 0,
+            memory_base: odelab_memory::allocated(),
             hit: None,
         })
     });
@@ -554,6 +610,49 @@ mod tests {
         });
         assert!(matches!(hit, Some(Exhausted::Output { limit: 10, .. })));
         assert_eq!(output(1_000_000), 1_000_000);
+    }
+
+    #[test]
+    fn memory_is_counted_net_of_frees_and_nested_budgets_share_it() {
+        let four = Limits {
+            memory: Some(4 << 20),
+            ..Limits::GENEROUS
+        };
+        let ((), hit) = within(four, || {
+            let freed = vec![1u8; 8 << 20];
+            drop(freed);
+            assert!(!expired(), "freed memory is not charged");
+            let kept = vec![1u8; 3 << 20];
+            let ((), inner) = within(Limits::GENEROUS, || {
+                let left = limits().memory.unwrap_or(u64::MAX);
+                assert!(left <= 1 << 20, "the inner budget has what is left: {left}");
+                let more = vec![1u8; 2 << 20];
+                assert!(expired());
+                drop(more);
+            });
+            assert!(matches!(inner, Some(Exhausted::Memory { .. })));
+            drop(kept);
+        });
+        assert_eq!(hit, None, "the inner budget's allocation was freed again");
+        let e = Exhausted::Memory {
+            limit: 256 << 20,
+            mode: "grading",
+        };
+        assert_eq!(
+            e.to_string(),
+            "memory use above 256 MiB (the grading budget)"
+        );
+        assert_eq!(bytes(1000), "1000 bytes");
+        assert_eq!(bytes(8 << 30), "8 GiB");
+    }
+
+    #[test]
+    fn other_threads_allocations_are_not_charged_to_this_one() {
+        let before = odelab_memory::allocated();
+        let len = std::thread::spawn(|| vec![0u8; 1 << 24].len()).join();
+        assert_eq!(len.ok(), Some(1 << 24));
+        let after = odelab_memory::allocated();
+        assert!(after - before < 1 << 20, "{}", after - before);
     }
 
     #[test]

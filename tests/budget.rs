@@ -187,3 +187,44 @@ fn a_spent_budget_loses_nothing_the_session_held() {
         .expect("a thread");
     assert_eq!(worker.join().expect("no panic"), "5\n");
 }
+
+#[test]
+fn memory_that_grows_without_end_stops_at_the_allowance() {
+    // Each `s.g = s` nests the struct one level deeper: memory grows by
+    // a few hundred bytes per iteration, far below any size limit.
+    let (_, err) = strict("s.a = 1;\nwhile true\n  s.g = s;\nend");
+    assert!(
+        err.starts_with("error: memory use above 256 MiB (the grading budget)"),
+        "{err}"
+    );
+    assert!(err.contains("2 | while true\n  |       ^^^^"), "{err}");
+    // No clock and no step count: the memory allowance alone stops it.
+    let small = Limits {
+        memory: Some(16 << 20),
+        ..Limits::GENEROUS
+    };
+    let (_, err) = eval_within(
+        "c = {};\nwhile true\n  c{end+1} = zeros(1, 1000);\nend",
+        small,
+    );
+    let err = err.unwrap_or_default();
+    assert!(
+        err.starts_with("error: memory use above 16 MiB (the default budget)"),
+        "{err}"
+    );
+}
+
+#[test]
+fn memory_freed_again_is_not_charged() {
+    // 2000 arrays of 80 000 bytes is 160 MB allocated in all, but each
+    // replaces the last: never more than two are alive.
+    let small = Limits {
+        memory: Some(16 << 20),
+        ..Limits::GENEROUS
+    };
+    let (out, err) = eval_within(
+        "for k = 1:2000\n  a = zeros(1, 10000);\nend\ndisp(numel(a))",
+        small,
+    );
+    assert_eq!((out.as_str(), err), ("10000\n", None));
+}

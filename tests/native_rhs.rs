@@ -4,40 +4,14 @@
 //! bodies outside the compiled subset fall back and still work; errors
 //! read exactly as before.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use odelab::lang::native::{self, NativeFn};
 use odelab::lang::{Interp, Value};
 use odelab::session::{eval_to_string, run_source};
 
-/// Counts this thread's heap allocations, to show that a compiled call
-/// makes none.
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-// SAFETY: every call is passed unchanged to the system allocator; the
-// count is a const-initialised thread-local without a destructor, so
-// touching it cannot allocate or recurse.
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
-        System.alloc(layout)
-    }
-
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        System.dealloc(ptr, layout)
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
+/// This thread's heap allocations so far (odelab's allocator counts
+/// them), to show that a compiled call makes none.
 fn allocations() -> u64 {
-    ALLOCATIONS.with(Cell::get)
+    odelab_memory::allocations()
 }
 
 /// Turns compilation off on this thread until dropped.
