@@ -528,3 +528,43 @@ fn num2str_of_complex_values() {
         check,
     );
 }
+
+/// contains/startsWith/endsWith: startsWith and endsWith against Octave 7
+/// (`startsWith('Hello','he','IgnoreCase',true)` is 1, the cell case
+/// below); contains is MATLAB's (Octave 7 has none), worked by hand.
+#[test]
+fn text_tests_contains_starts_with_ends_with() {
+    run_all(
+        "text_tests",
+        &[
+            (
+                r#"startsWith('Hello', 'he', 'IgnoreCase', true)"#,
+                "ans = 1\n",
+            ),
+            (r#"startsWith('Hello', 'he')"#, "ans = 0\n"),
+            (
+                r#"startsWith({'abc', 'xbc'}, {'x', 'a'})"#,
+                "ans =\n\n  1  1\n\n",
+            ),
+            (
+                r#"endsWith({'abc', 'xbc'; 'q', 'c'}, {'bc'})"#,
+                "ans =\n\n  1  1\n  0  0\n\n",
+            ),
+            (r#"contains('hello world', 'o w')"#, "ans = 1\n"),
+            (r#"contains('hello world', 'O W')"#, "ans = 0\n"),
+            (
+                r#"contains('hello world', 'O W', 'IgnoreCase', 1)"#,
+                "ans = 1\n",
+            ),
+            (
+                r#"contains({'abc', 'XYZ'; 'q', 'zz'}, {'b', 'z'})"#,
+                "ans =\n\n  1  0\n  0  1\n\n",
+            ),
+            (r#"contains('abc', '')"#, "ans = 1\n"),
+            (r#"startsWith('', 'a')"#, "ans = 0\n"),
+        ],
+        check,
+    );
+    check_fails("contains('abc', 3)", "");
+    check_fails("contains('abc', 'b', 'Case', true)", "");
+}

@@ -1,11 +1,13 @@
-//! Searching and replacing in text: `strfind`, `strrep` and
-//! `regexprep`, on a string or on each string of a cell.
+//! Searching and replacing in text: `strfind`, `strrep`, `regexprep`,
+//! and the tests `contains`, `startsWith`, `endsWith`, on a string or on
+//! each string of a cell.
 //!
 //! Owns: MATLAB's match rules. `strfind` and `strrep` see overlapping
 //! occurrences (`strrep('aaa', 'aa', 'X')` is 'XX'); `regexprep` replaces
 //! leftmost non-overlapping matches, skips empty ones unless asked
 //! ('emptymatch'), and expands `$0`..`$9` in the replacement.
 
+use super::super::array::Array;
 use super::super::error::{invalid, type_error, EvalResult};
 use super::super::interp::Ctx;
 use super::super::value::Value;
@@ -17,6 +19,9 @@ use super::{pure, Builtin, Outputs, VARIADIC};
 pub const BUILTINS: &[Builtin] = &[
     pure("strrep", 3, 3, "strrep(s, old, new): s with every occurrence of old, overlapping ones too, replaced by new", strrep),
     pure("strfind", 2, 4, "strfind(s, pat): start indices of pat in s, overlapping ones too; a cell of them for a cell s", strfind),
+    pure("contains", 2, 4, "contains(s, pat), contains(s, pat, 'IgnoreCase', true): whether s holds pat (or any of a cell of patterns); a logical array for a cell s", contains),
+    pure("startsWith", 2, 4, "startsWith(s, pat), ..., 'IgnoreCase', true: whether s begins with pat (or any of a cell of patterns)", starts_with),
+    pure("endsWith", 2, 4, "endsWith(s, pat), ..., 'IgnoreCase', true: whether s ends with pat (or any of a cell of patterns)", ends_with),
     pure("regexprep", 3, VARIADIC, "regexprep(s, pat, rep), regexprep(..., 'once'/'ignorecase'/'emptymatch'): replace matches of a regular expression; $1..$9 in rep are the groups (no look-around or back-references)", regexprep),
 ];
 
@@ -105,6 +110,76 @@ fn strfind(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         return Ok(new_cell(1, 1, vec![out]).into());
     }
     Ok(out.into())
+}
+
+// ------------------------------------------ contains, startsWith, endsWith
+
+/// MATLAB's text tests: `test(text, pattern)` for each string of
+/// `args[0]` against any pattern of `args[1]` (a string or a cell of
+/// them), ignoring case after `'IgnoreCase', true`. A scalar logical for
+/// a string, a logical array of the cell's shape for a cell.
+fn text_test(
+    name: &str,
+    args: &[Value],
+    test: fn(&[char], &[char]) -> bool,
+) -> EvalResult<Outputs> {
+    let ignore_case = match &args[2..] {
+        [] => false,
+        [option, value]
+            if option
+                .to_str("")
+                .is_ok_and(|n| n.eq_ignore_ascii_case("IgnoreCase")) =>
+        {
+            value.is_true()?
+        }
+        _ => {
+            return Err(invalid(format!(
+                "{name}: the only option is 'IgnoreCase', followed by true or false"
+            )))
+        }
+    };
+    let fold = |t: Vec<char>| -> Vec<char> {
+        if ignore_case {
+            t.into_iter().flat_map(char::to_lowercase).collect()
+        } else {
+            t
+        }
+    };
+    let patterns: Vec<Vec<char>> = match &args[1] {
+        Value::Cell(c) => c
+            .data
+            .iter()
+            .map(|p| row_text(p, name, "each pattern").map(fold))
+            .collect::<EvalResult<_>>()?,
+        p => vec![fold(row_text(p, name, "the pattern")?)],
+    };
+    let one = |v: &Value| -> EvalResult<bool> {
+        let text = fold(row_text(v, name, "the text")?);
+        Ok(patterns.iter().any(|p| test(&text, p)))
+    };
+    Ok(match &args[0] {
+        Value::Cell(c) => {
+            let data = c.data.iter().map(one).collect::<EvalResult<Vec<_>>>()?;
+            Value::from_array(Array::logical(c.rows, c.cols, data))
+        }
+        v => Value::Bool(one(v)?),
+    }
+    .into())
+}
+
+fn contains(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    // An empty pattern is found in every text, as in MATLAB.
+    text_test("contains", args, |t, p| {
+        p.is_empty() || t.windows(p.len()).any(|w| w == p)
+    })
+}
+
+fn starts_with(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    text_test("startsWith", args, |t, p| t.starts_with(p))
+}
+
+fn ends_with(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
+    text_test("endsWith", args, |t, p| t.ends_with(p))
 }
 
 // -------------------------------------------------------------- regexprep
