@@ -52,6 +52,17 @@ fn numbers_fold_exactly() {
     check(&Expr::num(Number::from_decimal(1.0 / 3.0)), "1/3");
     check(&Expr::num(Number::from_decimal(0.1)), "1/10");
     check(&Expr::num(Number::from_decimal(-2.25)), "-9/4");
+    // MATLAB's sym keeps a short decimal as p*10^q (its documented 'r'
+    // form): the smallest-denominator fraction that rounds to 1e-20 is
+    // 1/100000000000000005484, which is not what was typed.
+    check(
+        &Expr::num(Number::from_decimal(1e-20)),
+        "1/100000000000000000000",
+    );
+    check(
+        &Expr::num(Number::from_decimal(-3e-25)),
+        "-3/10000000000000000000000000",
+    );
     // 2^(10^10) stays unevaluated instead of exhausting memory.
     let huge = Expr::pow(Expr::int(2), Expr::int(10_000_000_000));
     assert!(huge.as_number().is_none());
@@ -283,4 +294,43 @@ fn literals_are_read_exactly() {
     );
     check(&parse("1.5e-3"), "3/2000");
     check(&parse("0.1 + 0.2"), "3/10");
+}
+
+/// A function of a decimal is a decimal (SymPy: exp(0.0) is 1.0): values
+/// by Rust's f64, which is what the decimal stands for. A value that is
+/// not a finite real (log of a negative, 1/0) stays a call.
+#[test]
+fn functions_of_decimals_are_evaluated() {
+    let float = |v: f64| Expr::num(Number::float(v));
+    assert_eq!(Expr::call(Func::Exp, vec![float(0.0)]), float(1.0));
+    assert_eq!(Expr::call(Func::Cos, vec![float(0.0)]), float(1.0));
+    assert_eq!(Expr::call(Func::Sin, vec![float(1.5)]), float(1.5f64.sin()));
+    assert_eq!(
+        Expr::call(Func::Exp, vec![float(-2.0)]),
+        float((-2.0f64).exp())
+    );
+    let log = Expr::call(Func::Log, vec![float(-1.0)]);
+    assert!(
+        log.as_number().is_none(),
+        "{}",
+        odelab::cas::to_matlab(&log)
+    );
+    // Exact arguments keep their exact values and forms.
+    assert_eq!(Expr::call(Func::Exp, vec![Expr::int(0)]), Expr::int(1));
+    assert!(Expr::call(Func::Exp, vec![Expr::int(1)])
+        .as_number()
+        .is_none());
+}
+
+/// Decimals print as Python's repr does beyond its thresholds (exponent
+/// form below 1e-4 and from 1e16), and always visibly inexact.
+#[test]
+fn tiny_and_huge_decimals_print_with_an_exponent() {
+    let float = |v: f64| Expr::num(Number::float(v));
+    check(&float(6.41333024332767e-50), "6.41333024332767e-50");
+    check(&float(1e300), "1.0e300");
+    check(&float(-2.5e-7), "-2.5e-7");
+    check(&float(0.0001), "0.0001");
+    check(&float(123.0), "123.0");
+    check(&float(0.5), "0.5");
 }

@@ -469,3 +469,46 @@ fn an_order_beyond_the_polynomial_limit_is_refused_before_any_work() {
         );
     }
 }
+
+/// `D22x + 6*Dx = 0` from `x(0) = 1`, `Dx(0) = 0` (found by the dsolve
+/// fuzzer: 4 min 41 s natively under the grading budget, and out of
+/// memory without it). The roots are 0 and the 21 roots of s^21 = -6,
+/// decimals; the two conditions fix two of the 22 constants. Two causes,
+/// each checked here: `exp(0.0)` was not evaluated, so every solved
+/// constant carried `exp(0.0)*cos(0.0)^2`; and each derivative of
+/// `(sum)*exp(a*t)*cos(b*t)` doubled the verification's expression.
+/// The answer must now come well inside the grading budget, and the
+/// interpreter's `subs`, not the solver, checks the first condition.
+#[test]
+fn a_22nd_order_equation_with_two_conditions_is_solved_within_the_grading_budget() {
+    use odelab::budget::Limits;
+    use odelab::session::eval_within;
+    let src = "syms t\n\
+               x = dsolve('D22x + 6*Dx = 0', 'x(0) = 1', 'Dx(0) = 0');\n\
+               fprintf('%d\\n', numel(symvar(x)) - 1);\n\
+               fprintf('%.12f\\n', double(subs(subs(x, t, 0), symvar(x), zeros(1, numel(symvar(x))))));\n\
+               disp(~isempty(strfind(char(x), '(0.0)')))";
+    let (out, err) = eval_within(src, Limits::GRADING);
+    assert_eq!(err, None, "{out}");
+    // 22 constants, two of them fixed: C1..C20 and t.
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.first(), Some(&"20"), "{out}");
+    assert_eq!(lines.get(1), Some(&"1.000000000000"), "{out}");
+    assert_eq!(lines.get(2), Some(&"0"), "{out}");
+}
+
+/// s(s^14 + 6) has the purely imaginary pair ±i*6^(1/14) (from
+/// (2k+1)/14 = 1/2): an undamped mode, cos and sin alone, even though the
+/// roots are found numerically (6^(1/14) = 1.1365334760097243 by Python).
+#[test]
+fn a_numeric_purely_imaginary_root_gives_cos_and_sin_without_exp() {
+    let answer = solve(&["D15x + 6*Dx = 0"]);
+    assert!(answer.contains("*cos(1.1365334760097243*t)"), "{answer}");
+    assert!(!answer.contains("e-"), "no tiny real part: {answer}");
+    let undamped = answer
+        .split(" + ")
+        .filter(|t| t.contains("1.1365334760097243"))
+        .collect::<Vec<_>>();
+    assert_eq!(undamped.len(), 2, "{answer}");
+    assert!(undamped.iter().all(|t| !t.contains("exp")), "{answer}");
+}

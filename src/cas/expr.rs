@@ -776,6 +776,20 @@ impl Expr {
             if let Some(v) = exact_value(f, x) {
                 return v;
             }
+            // A function of a decimal is a decimal, as in SymPy and
+            // MATLAB's vpa: exp(0.0) = 1.0. Left as a call, a condition at
+            // t = 0 on an answer with decimal roots kept exp(0.0) and
+            // cos(0.0)^2 in every constant, and the verification of a
+            // 14th-order equation took seconds (found by the dsolve fuzzer).
+            if let Node::Num(n) = x.node() {
+                if !n.is_exact() {
+                    let call = Expr::make(Node::Call(f, args.clone()));
+                    match call.eval_f64(&|_| None) {
+                        Some(v) if v.is_finite() => return Expr::num(Number::float(v)),
+                        _ => return call,
+                    }
+                }
+            }
             // Parity: an argument that leads with a minus sign comes out
             // (cos(-t) = cos(t), sin(-t) = -sin(t)), so each pair has one form.
             if x.leads_negative() {

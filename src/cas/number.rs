@@ -237,9 +237,23 @@ impl Number {
         let Some(mut x) = BigRational::from_float(v) else {
             return Number::float(v);
         };
+        // MATLAB's "modest-sized p*10^q" form: a double whose shortest
+        // decimal has few digits is that decimal (sym(1e-20) is 1/10^20,
+        // where the convergents first reach 1/100000000000000005484).
+        let decimal = || {
+            let text = format!("{:e}", v.abs());
+            let digits = text.split('e').next().map_or(0, |m| m.len());
+            let d = Number::from_literal(&text).filter(|_| digits <= 10)?;
+            Some(if v < 0.0 { d.neg() } else { d })
+        };
         for _ in 0..64 {
             let candidate = BigRational::new(p1.clone(), q1.clone());
             if rational_to_f64(&candidate) == v {
+                if candidate.denom().bits() > 20 {
+                    if let Some(d) = decimal() {
+                        return d;
+                    }
+                }
                 return Number::Rational(candidate);
             }
             let frac = &x - x.floor();

@@ -93,9 +93,19 @@ fn push_u64(out: &mut String, mut v: u64) {
     }
 }
 
-/// An inexact number's text, visibly inexact (`2.0`, never `2`).
+/// An inexact number's text, visibly inexact (`2.0`, never `2`), in
+/// exponent form beyond Python's `repr` thresholds (below 1e-4, from
+/// 1e16): `6.4e-50`, not fifty zeros.
 pub(crate) fn float_text(v: f64) -> String {
-    if v.fract() == 0.0 && v.abs() < 1e15 {
+    let magnitude = v.abs();
+    if v.is_finite() && v != 0.0 && !(1e-4..1e16).contains(&magnitude) {
+        let text = format!("{v:e}");
+        return match text.split_once('e') {
+            Some((mantissa, exp)) if !mantissa.contains('.') => format!("{mantissa}.0e{exp}"),
+            _ => text,
+        };
+    }
+    if v.fract() == 0.0 && magnitude < 1e15 {
         format!("{v:.1}")
     } else {
         format!("{v}")

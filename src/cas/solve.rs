@@ -426,8 +426,12 @@ fn numeric_roots(c: &[Expr]) -> Vec<Expr> {
     }
     z.into_iter()
         .map(|z| {
-            let re = Expr::num(Number::float(z.re));
-            if z.im.abs() <= 1e-12 * z.norm().max(1.0) {
+            // A real part lost in the rounding of the root is zero: a
+            // polynomial with a factor s^2 + w^2 (an undamped mode) must
+            // give cos and sin, not exp(6.4e-50*t) times them.
+            let tiny = 1e-12 * z.norm().max(1.0);
+            let re = Expr::num(Number::float(if z.re.abs() <= tiny { 0.0 } else { z.re }));
+            if z.im.abs() <= tiny {
                 re
             } else {
                 re.plus(&Expr::num(Number::float(z.im)).times(&Expr::constant(Constant::I)))

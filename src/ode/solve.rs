@@ -99,17 +99,28 @@ pub struct Solution {
     pub steps: Vec<Step>,
 }
 
-/// Whether `e` is zero: exactly (expanded, then simplified), or — when the
-/// algebra cannot show it — numerically at several points (with every
-/// symbol given a value) to 1e-9 relative to the sizes of `parts`, the
-/// pieces that sum to `e` (numeric roots of an ill-conditioned polynomial
-/// leave rounding in proportion to those; the canonical sum has already
-/// cancelled them).
+/// Whether `e` is zero: numerically at several points (with every symbol given a value) to
+/// 1e-9 relative to the sizes of `parts`, the pieces that sum to `e`
+/// (numeric roots of an ill-conditioned polynomial leave rounding in
+/// proportion to those; the canonical sum has already cancelled them), or
+/// — when those points cannot be evaluated or disagree — because its
+/// normal form, or the simplifier, shows it exactly.
+///
+/// The answer is the same whichever is tried first; the algebra comes
+/// last because it is by far the dearer. With the roots of s^21 = -6 in
+/// cos(k*pi/21) form, simplifying the residual of a 22nd-order equation
+/// took minutes that the four evaluations do not need.
 pub(crate) fn vanishes(e: &Expr, parts: &[Expr], a: &Assumptions) -> bool {
-    let n = cas::normal(e);
-    if n.is_zero() || cas::simplify(&n, a).is_zero() {
+    if e.is_zero() || vanishes_numerically(e, parts) {
         return true;
     }
+    let n = cas::normal(e);
+    n.is_zero() || cas::simplify(&n, a).is_zero()
+}
+
+/// The numeric half of [`vanishes`]: `e` at four points, against the
+/// sizes of `parts` there.
+fn vanishes_numerically(e: &Expr, parts: &[Expr]) -> bool {
     let mut names = e.symbols();
     names.extend(parts.iter().flat_map(Expr::symbols));
     let scale = |k: usize, name: &str| {
@@ -121,9 +132,21 @@ pub(crate) fn vanishes(e: &Expr, parts: &[Expr], a: &Assumptions) -> bool {
     (0..4).all(|k| {
         let at = |s: &str| names.iter().position(|x| &**x == s).map(|_| scale(k, s));
         let size: Option<f64> = parts.iter().map(|t| t.eval_f64(&at).map(f64::abs)).sum();
-        let v = n.eval_f64(&at);
+        let v = e.eval_f64(&at);
         matches!((v, size), (Some(v), Some(size)) if v.abs() <= 1e-9 * size.max(1.0))
     })
+}
+
+/// An answer in the form its derivatives are taken in for the check: sums
+/// multiplied out. The shown form keeps each basis function's
+/// coefficient as one sum, `(c1*C1 + c2*C2 + 1)*exp(a*t)*cos(b*t)`, and
+/// every derivative of such a product makes two, whose sum factors differ
+/// and so never gather: the 14th derivative of a 14th-order answer was
+/// 2^14 times its size. Multiplied out, like terms gather and each
+/// derivative has at most twice the answer's terms. When the expansion
+/// is refused (too large, out of time) the shown form is used.
+pub(crate) fn multiplied_out(value: &Expr) -> Expr {
+    cas::expand(value).unwrap_or_else(|_| value.clone())
 }
 
 /// Solve one linear constant-coefficient ODE with its conditions.
@@ -387,7 +410,8 @@ fn solve_case(
     let (value, shown) = presented(&value, &p.var, &remaining, a);
 
     // Verification by substitution, never skipped.
-    let mut parts = ode.terms(&value);
+    let checked = multiplied_out(&value);
+    let mut parts = ode.terms(&checked);
     parts.push(ode.forcing.negate());
     let parts: Vec<Expr> = parts.iter().map(&restrict).collect();
     let residual = Expr::add(parts.clone());
@@ -398,7 +422,7 @@ fn solve_case(
         });
     }
     for c in &p.conditions {
-        let r = restrict(&cas::substitute_function(c, &p.unknown, &p.var, &value));
+        let r = restrict(&cas::substitute_function(c, &p.unknown, &p.var, &checked));
         if !vanishes(&r, std::slice::from_ref(&r), a) {
             return Err(OdeError::VerificationFailed {
                 solution: value,

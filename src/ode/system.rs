@@ -18,7 +18,9 @@ use super::explain;
 use super::homogeneous::{basis, roots_of, CharRoot, CHAR_VAR};
 use super::linear::extract_many;
 use super::particular::{coefficient_equations, families, trial_terms};
-use super::solve::{choose_constants, constant_names, physical_fallback, renumber, vanishes, Step};
+use super::solve::{
+    choose_constants, constant_names, multiplied_out, physical_fallback, renumber, vanishes, Step,
+};
 
 /// Equations in several unknowns with their conditions.
 #[derive(Debug, Clone, PartialEq)]
@@ -323,10 +325,11 @@ fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution>
     let values: Vec<Expr> = values.iter().map(|v| cas::simplify(v, a)).collect();
 
     // Verification.
+    let checked: Vec<Expr> = values.iter().map(multiplied_out).collect();
     let substituted = |e: &Expr| {
         p.unknowns
             .iter()
-            .zip(&values)
+            .zip(&checked)
             .fold(e.clone(), |acc, (u, v)| {
                 cas::substitute_function(&acc, u, &p.var, v)
             })
