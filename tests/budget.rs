@@ -228,3 +228,26 @@ fn memory_freed_again_is_not_charged() {
     );
     assert_eq!((out.as_str(), err), ("10000\n", None));
 }
+
+#[test]
+fn the_verification_derivatives_are_held_to_the_node_limit() {
+    // Third order, so the general path (the fast one takes orders one
+    // and two): the answer has a dozen terms of about six nodes each and
+    // its derivatives more, so over a limit of 30 the check stops with
+    // the limit named instead of differentiating on.
+    let small = Limits {
+        nodes: 30,
+        ..Limits::GENEROUS
+    };
+    let (_, err) = eval_within("x = dsolve('D3x + x = t^3*exp(t)*sin(t)')", small);
+    let err = err.unwrap_or_default();
+    assert!(
+        err.contains("a derivative would have more than 30 nodes"),
+        "{err}"
+    );
+    let (out, err) = eval_within(
+        "x = dsolve('D3x + x = t^3*exp(t)*sin(t)');",
+        Limits::GENEROUS,
+    );
+    assert_eq!((out.as_str(), err), ("", None));
+}

@@ -114,8 +114,7 @@ pub fn hints(y: &Expr, p: &Problem) -> Vec<String> {
     let forcing_modes = modes(&linear.forcing, var);
     let regime = ode.classification.as_ref().map(|c| c.regime);
     // Missing particular solution: L[y] = 0 although f ≠ 0.
-    if !linear.is_homogeneous() {
-        let terms = linear.terms(y);
+    if let Some(Ok(terms)) = (!linear.is_homogeneous()).then(|| linear.terms(y)) {
         let ly = Expr::add(terms.clone());
         if decide(&ly, &terms, var, Tolerance::EXACT).holds() {
             let resonant = forcing_modes.iter().find(|f| {
@@ -248,11 +247,8 @@ pub fn hints(y: &Expr, p: &Problem) -> Vec<String> {
             break;
         }
     }
-    if out.is_empty() {
-        let residual = cas::simplify(
-            &linear.apply(y).minus(&linear.forcing),
-            &cas::Assumptions::new(),
-        );
+    if let Some(Ok(ly)) = out.is_empty().then(|| linear.apply(y)) {
+        let residual = cas::simplify(&ly.minus(&linear.forcing), &cas::Assumptions::new());
         if residual.free_of(var) && !residual.is_zero() {
             out.push(if linear.is_homogeneous() {
                 "Check the constant term: a constant is not a solution of this equation.".to_string()

@@ -15,7 +15,8 @@
 //! the same answer and the same steps as the general path (the tests hold
 //! the two together), and it declines (`None`) — never fails — on anything
 //! outside its scope: a parameter, a second surd, a condition away from 0,
-//! fewer conditions than the order, an equation of order three or more.
+//! some conditions but fewer than the order, an equation of order three
+//! or more.
 //! The general path then decides, errors included.
 
 mod field;

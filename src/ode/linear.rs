@@ -34,23 +34,36 @@ impl LinearOde {
     }
 
     /// `L[y] = Σ a_k y^(k)`.
-    pub fn apply(&self, y: &Expr) -> Expr {
-        Expr::add(self.terms(y))
+    pub fn apply(&self, y: &Expr) -> cas::CasResult<Expr> {
+        Ok(Expr::add(self.terms(y)?))
     }
 
-    /// The terms `a_k y^(k)` of `L[y]`, each on its own.
-    pub fn terms(&self, y: &Expr) -> Vec<Expr> {
+    /// The terms `a_k y^(k)` of `L[y]`, each on its own. `y` may be a
+    /// student's answer or a high-order solution, so each derivative is
+    /// held to the budget: its size to the node limit, and the clock (or
+    /// Ctrl-C) looked at between derivatives.
+    pub fn terms(&self, y: &Expr) -> cas::CasResult<Vec<Expr>> {
+        let limit = crate::budget::limits().nodes;
         let mut terms = Vec::with_capacity(self.coeffs.len());
         let mut d = y.clone();
         for (k, a) in self.coeffs.iter().enumerate() {
             if k > 0 {
                 d = cas::differentiate(&d, &self.var);
+                if !d.size_within(limit) {
+                    return Err(cas::CasError::TooManyNodes {
+                        what: "a derivative",
+                        limit,
+                    });
+                }
+                if crate::budget::expired() {
+                    return Err(cas::CasError::OutOfTime);
+                }
             }
             if !a.is_zero() {
                 terms.push(a.times(&d));
             }
         }
-        terms
+        Ok(terms)
     }
 
     /// The equation as MATLAB text, `diff(x(t), t, 2) + 16*x(t) == 0`.

@@ -156,7 +156,7 @@ pub fn solve_family(
         "odelab_",
     );
     // Like terms in t must cancel: one equation per distinct t-dependence.
-    let residual = ode.apply(&trial).minus(&Expr::add(family.terms.clone()));
+    let residual = ode.apply(&trial)?.minus(&Expr::add(family.terms.clone()));
     let equations = coefficient_equations(&residual, &ode.var)?;
     let names: Vec<&str> = unknowns.iter().map(String::as_str).collect();
     let values = cas::solve_linear(&equations, &names).map_err(|e| match e {

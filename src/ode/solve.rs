@@ -411,7 +411,7 @@ fn solve_case(
 
     // Verification by substitution, never skipped.
     let checked = multiplied_out(&value);
-    let mut parts = ode.terms(&checked);
+    let mut parts = ode.terms(&checked)?;
     parts.push(ode.forcing.negate());
     let parts: Vec<Expr> = parts.iter().map(&restrict).collect();
     let residual = Expr::add(parts.clone());

@@ -25,13 +25,15 @@ pub fn check(s: &Subject) -> Option<Outcome> {
     let ode = p.ode.as_ref()?;
     let y = s.expr();
     let residual = cas::substitute_function(&ode.residual, &p.unknown, &p.var, y);
-    let parts: Vec<Expr> = match &ode.linear {
-        Some(l) => {
-            let mut t = l.terms(y);
+    // The sizes the residual is measured against: the equation's terms,
+    // or (nonlinear, or an answer whose derivatives outgrow the budget)
+    // the residual's own terms.
+    let parts: Vec<Expr> = match ode.linear.as_ref().map(|l| (l, l.terms(y))) {
+        Some((l, Ok(mut t))) => {
             t.push(l.forcing.clone());
             t
         }
-        None => match residual.node() {
+        _ => match residual.node() {
             Node::Add(ts) => ts.clone(),
             _ => vec![residual.clone()],
         },
