@@ -147,6 +147,99 @@ const LEAVES: &[&str] = &[
 
 const VARS: &[&str] = &["x", "y", "a", "b", "k", "s"];
 
+/// Symbolic leaves in `t` (declared by the script's prologue), for the
+/// algebra's builtins with sensible arguments.
+const SYM_LEAVES: &[&str] = &[
+    "t",
+    "w",
+    "sin(t)",
+    "cos(2*t)",
+    "exp(-t)",
+    "t^2",
+    "1/(t + 1)",
+    "sqrt(t)",
+    "log(t)",
+    "3",
+    "sym(1)/3",
+    "heaviside(t - 1)",
+    "abs(t)",
+    "w*t",
+];
+
+/// Templates of symbolic calls: `#` is a symbolic expression.
+const SYM_CALLS: &[&str] = &[
+    "diff(#, t)",
+    "diff(#, t, 2)",
+    "int(#, t)",
+    "int(#, t, 0, 1)",
+    "simplify(#)",
+    "expand(#)",
+    "factor(#)",
+    "collect(#, t)",
+    "subs(#, t, 2)",
+    "subs(#, t, w)",
+    "limit(#, t, 0)",
+    "taylor(#, t, 'Order', 4)",
+    "laplace(#)",
+    "ilaplace(#)",
+    "solve(# == 0, t)",
+    "double(subs(#, t, 0.5))",
+    "char(#)",
+    "latex(#)",
+    "pretty(#)",
+    "matlabFunction(#)",
+    "fplot(#, [0 1])",
+    "vpa(#, 8)",
+    "numden(#)",
+    "symvar(#)",
+    "isAlways(# == #)",
+];
+
+/// Whole calls of the numeric and control builtins with arguments of the
+/// right shape (random arguments rarely get past their checks).
+const NUMERIC_CALLS: &[&str] = &[
+    "ode45(@(t, y) -y, [0 1], 1)",
+    "ode23(@(t, y) [y(2); -4*y(1)], [0 2], [1 0])",
+    "ode15s(@(t, y) -100*(y - cos(t)), [0 1], 0)",
+    "ode45('D2x + 16*x = 0', [0 1], [0 6])",
+    "dsolve('D2x + 4*Dx + 13*x = 0', 'x(0) = 1', 'Dx(0) = 0')",
+    "dsolve('D2x + x = cos(t)')",
+    "dsolve('Dx = y', 'Dy = -x')",
+    "euler(@(t, y) -y, [0 1], 1, 0.1)",
+    "tf(1, [1 2 5])",
+    "step(tf(1, [1 2 5]))",
+    "bode(tf(1, [1 1]))",
+    "stepinfo(tf(4, [1 2 4]))",
+    "eig([2 -1; -1 2], [1 0; 0 2])",
+    "roots([1 3 2])",
+    "polyfit(1:4, [1 4 9 16], 2)",
+    "interp1(1:3, [2 4 8], 2.5)",
+    "trapz(0:0.1:1, (0:0.1:1).^2)",
+    "fzero(@(x) x^2 - 2, 1)",
+    "sprintf('%d %s %g %5.2f\\n', 3, 'ab', pi, -1)",
+    "num2str(pi, 8)",
+    "strsplit('a,b,,c', ',')",
+    "regexprep('abc', '(b)', '[$1]')",
+    "cellfun(@numel, {'a', 'bcd'})",
+    "arrayfun(@(v) v^2, 1:3)",
+    "fieldnames(struct('p', 1, 'q', 2))",
+];
+
+/// Builtins with several outputs, and how many to ask for.
+const MULTI_OUTPUT: &[(&str, usize)] = &[
+    ("size(#)", 2),
+    ("max(#)", 2),
+    ("min(#)", 2),
+    ("sort(#)", 2),
+    ("find(#)", 2),
+    ("eig(#)", 2),
+    ("ode45(@(t, y) -y, [0 1], #)", 2),
+    ("meshgrid(#, #)", 2),
+    ("unique(#)", 3),
+    ("deal(#, #)", 2),
+    ("f2(#)", 2),
+];
+
 const BINARY: &[&str] = &[
     "+", "-", "*", "/", ".*", "./", "^", ".^", "==", "~=", "<", ">=", "&", "|", "&&", "||", "\\",
     ":",
@@ -195,8 +288,14 @@ impl<'a> ScriptGen<'a> {
             return self.pick(LEAVES).to_string();
         }
         let d = depth - 1;
-        match self.byte() % 12 {
+        match self.byte() % 14 {
             0..=2 => self.pick(LEAVES).to_string(),
+            12 => {
+                let call = self.pick(SYM_CALLS);
+                let e = self.sym_expr(2);
+                call.replace('#', &format!("({e})"))
+            }
+            13 => self.pick(NUMERIC_CALLS).to_string(),
             3 => format!("({} {} {})", self.expr(d), self.pick(BINARY), self.expr(d)),
             4 => format!("-{}", self.expr(d)),
             5 | 6 => {
@@ -224,6 +323,34 @@ impl<'a> ScriptGen<'a> {
         }
     }
 
+    /// A symbolic expression in `t` and `w`.
+    fn sym_expr(&mut self, depth: usize) -> String {
+        if depth == 0 || self.done() {
+            return self.pick(SYM_LEAVES).to_string();
+        }
+        let d = depth - 1;
+        match self.byte() % 6 {
+            0 | 1 => self.pick(SYM_LEAVES).to_string(),
+            2 => format!(
+                "({} {} {})",
+                self.sym_expr(d),
+                self.pick(&["+", "-", "*", "/"]),
+                self.sym_expr(d)
+            ),
+            3 => format!(
+                "({})^{}",
+                self.sym_expr(d),
+                self.pick(&["2", "-1", "3", "1/2"])
+            ),
+            4 => format!(
+                "{}({})",
+                self.pick(&["sin", "cos", "exp", "log", "sqrt", "abs", "atan", "sinh"]),
+                self.sym_expr(d)
+            ),
+            _ => format!("-{}", self.sym_expr(d)),
+        }
+    }
+
     fn block(&mut self, depth: usize, out: &mut String) {
         let n = 1 + self.byte() % 3;
         for _ in 0..n {
@@ -234,8 +361,39 @@ impl<'a> ScriptGen<'a> {
     fn statement(&mut self, depth: usize, out: &mut String) {
         let v = self.pick(VARS);
         let d = depth.saturating_sub(1);
-        match self.byte() % 14 {
+        match self.byte() % 20 {
             0..=3 => out.push_str(&format!("{v} = {};\n", self.expr(3))),
+            14 => {
+                let (call, n) = MULTI_OUTPUT[self.byte() % MULTI_OUTPUT.len()];
+                let e = self.expr(2);
+                let names: Vec<&str> = (0..n).map(|_| self.pick(VARS)).collect();
+                let call = call.replace('#', &e);
+                out.push_str(&format!("[{}] = {call};\n", names.join(", ")));
+            }
+            15 => {
+                // Structs and cells in nested positions.
+                let target = match self.byte() % 5 {
+                    0 => format!("{v}.f.g"),
+                    1 => format!("{v}({}).f", self.expr(1)),
+                    2 => format!("{v}{{{}}}.f", self.expr(1)),
+                    3 => format!("{v}.f{{{}}}", self.expr(1)),
+                    _ => format!("{v}.(b)"),
+                };
+                out.push_str(&format!("{target} = {};\n", self.expr(2)));
+            }
+            16 => out.push_str(&match self.byte() % 4 {
+                0 => format!("{v}(end + 1) = {};\n", self.expr(2)),
+                1 => format!("{v}({}) = [];\n", self.expr(1)),
+                2 => format!("{v}(:, {}) = [];\n", self.expr(1)),
+                _ => format!("{v} = {v}(:);\n"),
+            }),
+            17 => out.push_str(&format!("{v} = {};\n", self.sym_expr(3))),
+            18 => out.push_str(&format!(
+                "fprintf('{}\\n', {});\n",
+                self.pick(&["%d", "%s", "%g", "%5.2f", "%x", "%c", "%e", "%%", "%-8s|"]),
+                self.expr(2)
+            )),
+            19 => out.push_str(&format!("disp({});\n", self.expr(3))),
             4 => out.push_str(&format!("{v}({}) = {};\n", self.expr(2), self.expr(2))),
             5 => out.push_str(&format!("{}\n", self.expr(3))),
             6 if depth > 0 => {
@@ -277,7 +435,8 @@ impl<'a> ScriptGen<'a> {
     /// The whole script: statements, then a function the script calls.
     pub fn script(mut self) -> String {
         let mut out = String::from(
-            "x = 1; y = [2 3]; a = [1 2; 3 4]; b = 'abc'; k = 3; s = struct('f', 1);\n",
+            "x = 1; y = [2 3]; a = [1 2; 3 4]; b = 'abc'; k = 3; s = struct('f', 1);\n\
+             syms t w\n",
         );
         while !self.done() && out.len() < 4000 {
             // Most statements are guarded, so that one error does not end
@@ -295,6 +454,12 @@ impl<'a> ScriptGen<'a> {
         self.block(2, &mut body);
         out.push_str(&body.replace('x', "p"));
         out.push_str("r = p;\nend\n");
+        // Two outputs, the second only when asked for.
+        out.push_str("function [r, q] = f2(p)\nr = p;\nif nargout > 1\n");
+        let mut body = String::new();
+        self.block(1, &mut body);
+        out.push_str(&body.replace('x', "p"));
+        out.push_str("q = numel(p);\nend\nend\n");
         out
     }
 }

@@ -60,13 +60,19 @@ fn interpreter_inputs() {
 /// Generated scripts from a fixed sequence of pseudo-random bytes: the
 /// interpreter target's check on inputs CI sees every run (the fuzzer
 /// explores far more; this keeps its check honest between runs).
+/// `ODELAB_FUZZ_SCRIPTS=N` runs N scripts instead of 300, for a longer
+/// run without the fuzzer's toolchain.
 #[test]
 fn generated_scripts_from_a_fixed_seed() {
+    let count = std::env::var("ODELAB_FUZZ_SCRIPTS")
+        .ok()
+        .and_then(|n| n.parse::<usize>().ok())
+        .unwrap_or(300);
     let worker = std::thread::Builder::new()
         .stack_size(STACK)
-        .spawn(|| {
+        .spawn(move || {
             let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
-            for _ in 0..300 {
+            for _ in 0..count {
                 let data: Vec<u8> = (0..64)
                     .map(|_| {
                         // xorshift64*
