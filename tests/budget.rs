@@ -251,3 +251,16 @@ fn the_verification_derivatives_are_held_to_the_node_limit() {
     );
     assert_eq!((out.as_str(), err), ("", None));
 }
+
+#[test]
+fn output_is_cut_between_characters() {
+    // 'é' is two bytes in UTF-8: an allowance of 5 bytes prints two of
+    // them, not two and a half.
+    let tiny = Limits {
+        output_bytes: Some(5),
+        ..Limits::GENEROUS
+    };
+    let (out, err) = eval_within("fprintf('%s', repmat(char(233), 1, 10))", tiny);
+    assert_eq!(out, "éé");
+    assert!(err.is_some_and(|e| e.contains("output larger than 5 bytes")));
+}

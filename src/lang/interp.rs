@@ -93,7 +93,11 @@ impl Ctx {
     /// budget's output allowance nothing more is written (the next step
     /// then stops the script with the budget's error).
     pub fn print(&mut self, text: &str) {
-        let allowed = crate::budget::output(text.len());
+        let mut allowed = crate::budget::output(text.len());
+        // A cut inside a character would leave invalid UTF-8: cut before it.
+        while !text.is_char_boundary(allowed) {
+            allowed -= 1;
+        }
         let _ = self.out.write_all(&text.as_bytes()[..allowed]);
     }
 
