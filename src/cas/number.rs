@@ -17,12 +17,34 @@ pub fn max_exact_exponent() -> u64 {
 }
 
 /// A number in an expression.
-#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Number {
     /// Exact.
     Rational(BigRational),
     /// Inexact, stored by its bits so that `Eq`/`Hash` are total.
     Float(u64),
+}
+
+/// By the parts of the reduced fraction. `num_rational`'s own `Hash`
+/// walks the continued fraction recursively, one stack frame per partial
+/// quotient: a rational of a few hundred digits overflowed the fuzzer's
+/// 8 MiB stack (found by the dsolve fuzzer). Every `BigRational` here is
+/// kept reduced (`BigRational::new`, `from_integer`, `from_float`), so
+/// equal values have equal parts, as `Eq` requires.
+impl std::hash::Hash for Number {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        match self {
+            Number::Rational(r) => {
+                state.write_u8(0);
+                r.numer().hash(state);
+                r.denom().hash(state);
+            }
+            Number::Float(bits) => {
+                state.write_u8(1);
+                bits.hash(state);
+            }
+        }
+    }
 }
 
 impl Number {
@@ -367,4 +389,41 @@ pub fn rational_to_f64(r: &BigRational) -> f64 {
         .to_f64()
         .unwrap_or(f64::NAN);
     n / d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::hash_map::DefaultHasher;
+    use std::hash::{Hash, Hasher};
+
+    fn hash_of(n: &Number) -> u64 {
+        let mut h = DefaultHasher::new();
+        n.hash(&mut h);
+        h.finish()
+    }
+
+    /// F(3001)/F(3000), consecutive Fibonacci numbers: the continued
+    /// fraction [1; 1, 1, ...] has 3000 terms, the longest for its size.
+    /// Hashed on a 64 KiB stack, where one frame per term would overflow.
+    #[test]
+    fn a_long_continued_fraction_hashes_without_recursion() {
+        let worker = std::thread::Builder::new().stack_size(64 << 10).spawn(|| {
+            let (mut a, mut b) = (BigInt::one(), BigInt::one());
+            for _ in 0..3000 {
+                let c = &a + &b;
+                a = std::mem::replace(&mut b, c);
+            }
+            let r = Number::Rational(BigRational::new(b.clone(), a.clone()));
+            let same = Number::Rational(BigRational::new(b * 2, a * 2));
+            (hash_of(&r), hash_of(&same), r == same)
+        });
+        let (h1, h2, equal) = worker
+            .and_then(|w| w.join().map_err(|_| std::io::ErrorKind::Other.into()))
+            .unwrap_or((0, 1, false));
+        assert!(equal);
+        assert_eq!(h1, h2, "equal values hash alike");
+        assert_ne!(hash_of(&Number::int(2)), hash_of(&Number::frac(1, 2)));
+        assert_ne!(hash_of(&Number::int(1)), hash_of(&Number::float(1.0)));
+    }
 }
