@@ -135,6 +135,10 @@ fn hostile_and_broken_answers_get_clear_verdicts() {
         ("system('rm -rf /')".into(), "not a function"),
         ("$(reboot)".into(), "could not read"),
         ("3/2*sin(4*x)".into(), "in terms of t"),
+        // 0/0 read as 0 once, and 0 satisfies the homogeneous ODE.
+        ("0/0".into(), "divides by zero: 0^(-1)"),
+        ("0*(1/0)*sin(4*t)".into(), "divides by zero"),
+        ("1/0".into(), "divides by zero"),
     ];
     for (a, expected) in cases {
         let v = verdict(FREE, &a);

@@ -249,6 +249,10 @@ fn exact_complex_numbers() {
 fn refusals_are_clear_errors() {
     check_error("sym(2)^(10^10)", "exponent too large for exact arithmetic");
     check_error("1/sym(0)", "division by zero");
+    // Zero times an undefined quotient is undefined, not 0 (MATLAB: NaN).
+    check_error("0/sym(0)", "division by zero");
+    check_error("syms t\n0*(t/sym(0))", "division by zero");
+    check("syms t\n0*sin(t)/(t + 1)", "ans = 0\n");
     check_error("syms x\nexpand((x + 1)^100000)", "more than");
     check_error("syms x\n[x 1] * [x 1]", "Incorrect dimensions");
     check_error(

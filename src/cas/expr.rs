@@ -538,7 +538,13 @@ impl Expr {
             }
         }
         if coefficient.is_exact_zero() {
-            return Expr::int(0);
+            // 0 times something undefined is undefined, not 0: 0/0 keeps
+            // its 0^(-1), which `check` reports (it read as 0, and the
+            // grader marked `x = 0/0` a solution).
+            return match pairs.into_iter().find(divides_by_zero) {
+                Some(undefined) => undefined,
+                None => Expr::int(0),
+            };
         }
         // Surds with the same root multiply under it: sqrt(2)*sqrt(6) =
         // sqrt(12). Each root's first surd, and the product of the bases
@@ -1016,6 +1022,23 @@ fn extract_root_u64(m: u64, q: u32) -> (u64, u64) {
 }
 
 /// Exact values of functions at exact points.
+/// Whether `e` holds an exact zero to a negative power (a division by
+/// zero the constructors left for `check` to report). Iterative: `e` may
+/// be as deep as the depth limit allows.
+fn divides_by_zero(e: &Expr) -> bool {
+    let mut pending = vec![e];
+    while let Some(e) = pending.pop() {
+        if let Node::Pow(b, x) = e.node() {
+            let zero = b.as_number().is_some_and(|n| n.is_exact() && n.is_zero());
+            if zero && x.as_number().is_some_and(Number::is_negative) {
+                return true;
+            }
+        }
+        pending.extend(e.operands());
+    }
+    false
+}
+
 fn exact_value(f: Func, x: &Expr) -> Option<Expr> {
     let pi = Expr::constant(Constant::Pi);
     let zero = x.is_int(0);

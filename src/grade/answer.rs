@@ -133,10 +133,13 @@ pub fn read(text: &str, problem: &Problem) -> Result<Read, Unreadable> {
     }
     .map_err(|e| lower_message(&e, text, &n))?;
     cas::check(&expr).map_err(|e| {
-        unreadable(
-            "parses",
-            format!("The answer is too complex to check ({e})."),
-        )
+        let sentence = match e {
+            cas::CasError::DivisionByZero { expr } => {
+                format!("The answer divides by zero: {}.", cas::to_matlab(&expr))
+            }
+            _ => format!("The answer is too complex to check ({e})."),
+        };
+        unreadable("parses", sentence)
     })?;
     if let Some(x) = huge_exponent(&expr) {
         return Err(unreadable(
