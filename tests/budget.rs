@@ -264,3 +264,21 @@ fn output_is_cut_between_characters() {
     assert_eq!(out, "éé");
     assert!(err.is_some_and(|e| e.contains("output larger than 5 bytes")));
 }
+
+#[test]
+fn text_that_would_outgrow_the_array_limit_is_refused_before_it_is_built() {
+    // Each asked for gigabytes in one allocation (found by hand after the
+    // memory budget: one builtin call is not stopped between steps).
+    for src in [
+        "x = strrep(repmat('a', 1, 1e6), 'a', repmat('b', 1, 1e4));",
+        "x = regexprep(repmat('a', 1, 1e5), 'a', repmat('$0', 1, 1e4));",
+        "x = strjoin(repmat({repmat('a', 1, 1e4)}, 1, 1e5));",
+        "x = strjoin(repmat({'a'}, 1, 1e5), repmat('-', 1, 1e4));",
+    ] {
+        let (_, err) = strict(src);
+        assert!(
+            err.contains("exceeds the limit of 4194304 elements"),
+            "{src}: {err}"
+        );
+    }
+}

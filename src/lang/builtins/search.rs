@@ -9,6 +9,7 @@
 
 use super::super::array::Array;
 use super::super::error::{invalid, type_error, EvalResult};
+use super::super::index::check_size;
 use super::super::interp::Ctx;
 use super::super::value::Value;
 use super::regex::{compile, Regex};
@@ -44,11 +45,17 @@ fn occurrences(s: &[char], pat: &[char]) -> Vec<usize> {
 /// MATLAB's strrep: every occurrence, overlapping ones included, becomes
 /// `rep` (`strrep('aaa', 'aa', 'X')` is 'XX'), and characters covered by
 /// some occurrence are dropped.
-fn replace_all(s: &[char], pat: &[char], rep: &[char]) -> Vec<char> {
+fn replace_all(s: &[char], pat: &[char], rep: &[char]) -> EvalResult<Vec<char>> {
     let hits = occurrences(s, pat);
     if hits.is_empty() {
-        return s.to_vec();
+        return Ok(s.to_vec());
     }
+    // At most the text plus one replacement per hit: refused beyond the
+    // array limit before anything is built.
+    check_size((
+        1,
+        s.len().saturating_add(hits.len().saturating_mul(rep.len())),
+    ))?;
     let mut out = Vec::with_capacity(s.len());
     let mut next_hit = hits.iter().peekable();
     let mut covered_to = 0;
@@ -61,7 +68,7 @@ fn replace_all(s: &[char], pat: &[char], rep: &[char]) -> Vec<char> {
             out.push(c);
         }
     }
-    out
+    Ok(out)
 }
 
 fn strrep(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
@@ -69,7 +76,7 @@ fn strrep(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let rep = row_text(&args[2], "strrep", "the replacement")?;
     let one = |v: &Value| -> EvalResult<Value> {
         let s = row_text(v, "strrep", "the text")?;
-        Ok(char_row(&replace_all(&s, &pat, &rep)))
+        Ok(char_row(&replace_all(&s, &pat, &rep)?))
     };
     Ok(per_string(&args[0], &one)?.into())
 }
@@ -186,9 +193,10 @@ fn ends_with(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
 
 /// The replacement text for one match: `$0`..`$9` are the match and its
 /// groups; `\$` is a dollar sign and other backslash escapes expand as
-/// MATLAB expands them (`\n`, `\t`, ...).
-fn substitute(rep: &[char], s: &[char], caps: &[usize]) -> Vec<char> {
-    let mut out = Vec::new();
+/// MATLAB expands them (`\n`, `\t`, ...). Appended to `out`, which may
+/// not outgrow the budget's array limit (`$0` ten thousand times over a
+/// long match would).
+fn substitute(rep: &[char], s: &[char], caps: &[usize], out: &mut Vec<char>) -> EvalResult<()> {
     let mut k = 0;
     while k < rep.len() {
         match (rep[k], rep.get(k + 1).copied()) {
@@ -204,6 +212,7 @@ fn substitute(rep: &[char], s: &[char], caps: &[usize]) -> Vec<char> {
                 let g = d as usize - '0' as usize;
                 if let (Some(&a), Some(&b)) = (caps.get(2 * g), caps.get(2 * g + 1)) {
                     if a != usize::MAX && b != usize::MAX && a <= b {
+                        check_size((1, out.len().saturating_add(b - a)))?;
                         out.extend_from_slice(&s[a..b]);
                     }
                 }
@@ -215,13 +224,16 @@ fn substitute(rep: &[char], s: &[char], caps: &[usize]) -> Vec<char> {
             }
         }
     }
-    out
+    check_size((1, out.len()))
 }
 
 /// Replace the matches of `re` in `s`. Empty matches are skipped unless
 /// `empty` (MATLAB's default 'noemptymatch': `regexprep('abc', 'x*', '-')`
 /// is 'abc').
-fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> Vec<char> {
+/// The text with matches replaced; refused when it would outgrow the
+/// budget's array limit (a replacement of 10^4 characters for each of
+/// 10^5 matches asked for 6.5 GB in one go).
+fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> EvalResult<Vec<char>> {
     let mut out = Vec::with_capacity(s.len());
     let mut pos = 0;
     while pos <= s.len() {
@@ -232,7 +244,7 @@ fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> Vec
         out.extend_from_slice(&s[pos..a]);
         if b == a {
             if empty {
-                out.extend(substitute(rep, s, &caps));
+                substitute(rep, s, &caps, &mut out)?;
             }
             // Keep the next character and search on after it.
             if let Some(&c) = s.get(a) {
@@ -244,7 +256,7 @@ fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> Vec
             }
             continue;
         }
-        out.extend(substitute(rep, s, &caps));
+        substitute(rep, s, &caps, &mut out)?;
         pos = b;
         if once {
             break;
@@ -253,7 +265,8 @@ fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> Vec
     if pos < s.len() {
         out.extend_from_slice(&s[pos..]);
     }
-    out
+    check_size((1, out.len()))?;
+    Ok(out)
 }
 
 fn strings_of(v: &Value, what: &str) -> EvalResult<Vec<Vec<char>>> {
@@ -311,7 +324,7 @@ fn regexprep(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
                 &reps[if reps.len() == 1 { 0 } else { k }],
                 once,
                 empty,
-            );
+            )?;
         }
         Ok(char_row(&s))
     };

@@ -463,6 +463,14 @@ fn strjoin(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
     let Value::Cell(c) = &args[0] else {
         return Err(type_error("strjoin: C must be a cell array of strings"));
     };
+    // The strings of a cell may be one string shared many times over
+    // (repmat): their total is refused beyond the array limit before any
+    // is copied out.
+    let total = c.data.iter().fold(0usize, |n, v| {
+        let (r, k) = v.size();
+        n.saturating_add(r.saturating_mul(k))
+    });
+    check_size((1, total))?;
     let strs = c
         .data
         .iter()
@@ -485,7 +493,9 @@ fn strjoin(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         }
         Some(d) => vec![expand_escapes(&row_text(d, "strjoin", "the delimiter")?); gaps],
     };
-    let mut out = Vec::new();
+    let joined = delims.iter().fold(total, |n, d| n.saturating_add(d.len()));
+    check_size((1, joined))?;
+    let mut out = Vec::with_capacity(joined);
     for (k, s) in strs.iter().enumerate() {
         if k > 0 {
             out.extend_from_slice(&delims[k - 1]);
