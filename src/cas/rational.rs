@@ -180,6 +180,12 @@ pub fn divide_exact(n: &Expr, f: &Expr, s: &str) -> Option<Expr> {
     for k in (0..q.len()).rev() {
         let c = super::simplify::normal(&r[k + cf.len() - 1].divide(&lead));
         for (j, fc) in cf.iter().enumerate() {
+            // Each step normalises coefficients that may be large
+            // expressions in the other symbols: the clock is looked at
+            // between them (a typed answer spent 15 s here under ASAN).
+            if crate::budget::expired() {
+                return None;
+            }
             r[k + j] = super::simplify::normal(&r[k + j].minus(&c.times(fc)));
         }
         q[k] = c;
