@@ -97,6 +97,17 @@ fn exact_numbers_too_large_are_refused() {
     let (out, err) = eval_within("x = sym(3)^2000; disp(x == 3^sym(2000))", Limits::GENEROUS);
     assert!(err.is_none(), "{err:?}");
     assert!(!out.is_empty());
+    // A power of a power: each exponent is small, the result is not
+    // (151 000 bits; found by the grade fuzzer, whose run then spent its
+    // time printing the base). The base has 6505 digits: 772*log10(266666373)
+    // = 6504.8 by Python.
+    let (_, err) = strict("x = (sym(266666373)^772)^7;");
+    assert!(
+        err.starts_with(
+            "error: exponent too large for exact arithmetic: (a number of about 6505 digits)^7"
+        ),
+        "{err}"
+    );
 }
 
 #[test]

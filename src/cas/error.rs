@@ -5,8 +5,26 @@
 //! know about spans or the terminal: the interpreter attaches the span of
 //! the expression being evaluated as the error passes through.
 
-use super::expr::Expr;
+use super::expr::{Expr, Node};
 use super::print::to_matlab;
+
+/// The power in an error message: a base of thousands of digits is
+/// described, not printed (printing it cost more than the refusal saved,
+/// and nobody reads it).
+fn brief(e: &Expr) -> String {
+    let digits = |x: &Expr| {
+        let r = x.as_number()?.as_rational()?;
+        let bits = r.numer().bits().max(r.denom().bits());
+        (bits > 200).then(|| (bits as f64 * std::f64::consts::LOG10_2).round() as u64)
+    };
+    match e.node() {
+        Node::Pow(b, x) => match digits(b) {
+            Some(n) => format!("(a number of about {n} digits)^{}", to_matlab(x)),
+            None => to_matlab(e),
+        },
+        _ => to_matlab(e),
+    }
+}
 
 /// Why an algebraic operation refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -18,7 +36,7 @@ pub enum CasError {
         expr: Expr,
     },
     /// `sym(2)^(10^10)`.
-    #[error("exponent too large for exact arithmetic: {}", to_matlab(.expr))]
+    #[error("exponent too large for exact arithmetic: {}", brief(.expr))]
     ExponentTooLarge {
         /// The power that was refused.
         expr: Expr,
