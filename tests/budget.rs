@@ -12,8 +12,16 @@ use std::time::Duration;
 use odelab::budget::Limits;
 use odelab::session::{eval_within, run_and_render, SharedBuffer};
 
+/// The grading budget without its clock: each test here is about one
+/// other limit, and on a loaded machine the 2 s clock could be hit first
+/// (it was, in a CI run beside two fuzzers). The clock has its own test.
+const GRADING_UNTIMED: Limits = Limits {
+    wall: None,
+    ..Limits::GRADING
+};
+
 fn strict(src: &str) -> (String, String) {
-    let (out, err) = eval_within(src, Limits::GRADING);
+    let (out, err) = eval_within(src, GRADING_UNTIMED);
     (
         out,
         err.unwrap_or_else(|| panic!("{src:?} must fail under the grading budget")),
@@ -176,7 +184,7 @@ fn the_generous_budget_runs_what_grading_refuses() {
     let src = "s = 0;\nfor k = 1:10000001\n  s = s + 1;\nend\nfprintf('%d\\n', s)";
     let (out, err) = eval_within(src, Limits::GENEROUS);
     assert_eq!((out.as_str(), err), ("10000001\n", None));
-    let (_, err) = eval_within(src, Limits::GRADING);
+    let (_, err) = eval_within(src, GRADING_UNTIMED);
     assert!(err.is_some_and(|e| e.contains("loop iterations")));
 }
 
@@ -187,7 +195,7 @@ fn a_spent_budget_loses_nothing_the_session_held() {
         .spawn(|| {
             let buf = SharedBuffer::default();
             let mut interp = odelab::lang::Interp::new(Box::new(buf.clone()));
-            interp.ctx.limits = Limits::GRADING;
+            interp.ctx.limits = GRADING_UNTIMED;
             assert!(run_and_render(&mut interp, "x = 5;", "<1>").is_ok());
             let err = run_and_render(&mut interp, "while true; x = x + 0; end", "<2>");
             assert!(err.is_err_and(|e| e.contains("loop iterations")));

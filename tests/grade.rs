@@ -7,7 +7,9 @@ use odelab::grade::{self, problem, Verdict};
 
 fn verdict(problem_toml: &str, answer: &str) -> Verdict {
     let p = problem::parse(problem_toml).unwrap_or_else(|e| panic!("problem: {e}"));
-    grade::grade(&p, "a", answer)
+    // A long allowance: these tests are about verdicts, and the 50 ms of
+    // a marking run could run out on a loaded machine.
+    grade::grade_within(&p, "a", answer, std::time::Duration::from_secs(10))
 }
 
 fn check(v: &Verdict, name: &str) -> Option<bool> {
