@@ -319,8 +319,7 @@ pub fn expired() -> bool {
 fn memory_used(s: &State) -> u64 {
     odelab_memory::allocated()
         .saturating_sub(s.memory_base)
-        .max(0)
-        .unsigned_abs() as u64
+        .max(0) as u64
 }
 
 /// Count one interpreter step (a loop iteration or a call); an error once

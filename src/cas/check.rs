@@ -27,12 +27,12 @@ pub fn check(e: &Expr) -> CasResult<()> {
 }
 
 fn scan(e: &Expr) -> CasResult<()> {
+    if e.is_zero_to_negative_power() {
+        return Err(CasError::DivisionByZero { expr: e.clone() });
+    }
     if let Node::Pow(b, x) = e.node() {
         if let (Some(bn), Some(xn)) = (b.as_number(), x.as_number()) {
             if bn.is_exact() && xn.is_exact() {
-                if bn.is_zero() && xn.is_negative() {
-                    return Err(CasError::DivisionByZero { expr: e.clone() });
-                }
                 if xn.as_rational().is_some_and(|r| r.is_integer()) {
                     return Err(CasError::ExponentTooLarge { expr: e.clone() });
                 }

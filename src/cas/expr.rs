@@ -346,6 +346,21 @@ impl Expr {
         self.as_number().and_then(Number::as_i64) == Some(v)
     }
 
+    /// Whether this node is an exact zero to a negative exact power:
+    /// `0^(-1)`, a division by zero (the constructors keep it, and
+    /// `check` reports it).
+    pub fn is_zero_to_negative_power(&self) -> bool {
+        match self.node() {
+            Node::Pow(b, x) => {
+                let exact = |e: &Expr, test: fn(&Number) -> bool| {
+                    e.as_number().is_some_and(|n| n.is_exact() && test(n))
+                };
+                exact(b, Number::is_zero) && exact(x, Number::is_negative)
+            }
+            _ => false,
+        }
+    }
+
     /// `a + b`.
     pub fn plus(&self, other: &Expr) -> Expr {
         Expr::add(vec![self.clone(), other.clone()])
@@ -1021,24 +1036,21 @@ fn extract_root_u64(m: u64, q: u32) -> (u64, u64) {
     (outside, inside)
 }
 
-/// Exact values of functions at exact points.
-/// Whether `e` holds an exact zero to a negative power (a division by
-/// zero the constructors left for `check` to report). Iterative: `e` may
-/// be as deep as the depth limit allows.
+/// Whether some node of `e` is an exact zero to a negative power (a
+/// division by zero the constructors left for `check` to report).
+/// Iterative: `e` may be as deep as the depth limit allows.
 fn divides_by_zero(e: &Expr) -> bool {
     let mut pending = vec![e];
     while let Some(e) = pending.pop() {
-        if let Node::Pow(b, x) = e.node() {
-            let zero = b.as_number().is_some_and(|n| n.is_exact() && n.is_zero());
-            if zero && x.as_number().is_some_and(Number::is_negative) {
-                return true;
-            }
+        if e.is_zero_to_negative_power() {
+            return true;
         }
         pending.extend(e.operands());
     }
     false
 }
 
+/// Exact values of functions at exact points.
 fn exact_value(f: Func, x: &Expr) -> Option<Expr> {
     let pi = Expr::constant(Constant::Pi);
     let zero = x.is_int(0);
