@@ -540,6 +540,11 @@ impl Expr {
 
     /// A canonical product.
     pub fn mul(factors: Vec<Expr>) -> Expr {
+        if let [a, b] = factors.as_slice() {
+            if let Some(product) = simple_product(a, b) {
+                return product;
+            }
+        }
         let mut coefficient = Coefficient::One;
         // The factors other than numbers, each read as base and exponent
         // where needed (a base with one exponent keeps its factor as it was).
@@ -885,6 +890,34 @@ impl Expr {
 
 /// A surd's exact base and exponent: a power of an exact number to an
 /// exact exponent that is not an integer (`sqrt(3)`, `2^(1/3)`).
+/// `a*b` at once when the general rules have nothing to do: an exact
+/// number other than 0 and 1 times a factor that is neither a number, a
+/// product, a sum nor a power of a number, or two such factors with
+/// different bases. The result is what [`Expr::mul`]'s rules build (the
+/// coefficient first, then the factors in canonical order); most products
+/// the solvers build are of this kind, and the rules' vectors and sorts
+/// cost more than the product itself.
+fn simple_product(a: &Expr, b: &Expr) -> Option<Expr> {
+    let plain = |f: &Expr| match f.node() {
+        Node::Num(_) | Node::Mul(_) | Node::Add(_) => false,
+        Node::Pow(base, _) => base.as_number().is_none(),
+        _ => true,
+    };
+    let coefficient = |n: &Number| n.is_exact() && !n.is_zero() && !n.is_one();
+    let pair = match (a.as_number(), b.as_number()) {
+        (Some(n), None) if coefficient(n) && plain(b) => vec![a.clone(), b.clone()],
+        (None, Some(n)) if coefficient(n) && plain(a) => vec![b.clone(), a.clone()],
+        (None, None) if plain(a) && plain(b) && a.base() != b.base() => {
+            match a.cmp_canonical(b) {
+                Ordering::Greater => vec![b.clone(), a.clone()],
+                _ => vec![a.clone(), b.clone()],
+            }
+        }
+        _ => return None,
+    };
+    Some(Expr::make(Node::Mul(pair)))
+}
+
 fn surd_parts(f: &Expr) -> Option<(&Number, &Number)> {
     let Node::Pow(b, e) = f.node() else {
         return None;

@@ -203,7 +203,13 @@ impl Number {
                 if bits.saturating_mul(n.unsigned_abs()) > max_bits {
                     return None;
                 }
-                Some(Number::Rational(num_traits::pow::Pow::pow(a, n as i32)))
+                Some(Number::Rational(match n {
+                    // (Quotients ask for these all the time; the general
+                    // power squares and reduces.)
+                    1 => a.clone(),
+                    -1 => a.recip(),
+                    _ => num_traits::pow::Pow::pow(a, n as i32),
+                }))
             }
             Number::Float(_) => Some(Number::float(self.to_f64().powi(n as i32))),
         }

@@ -1,6 +1,15 @@
 //! Memory accounting for odelab's budget: a global allocator that forwards to
-//! the system allocator and keeps, per thread, the net number of bytes
-//! that thread has allocated (allocations minus frees).
+//! mimalloc and keeps, per thread, the net number of bytes that thread has
+//! allocated (allocations minus frees).
+//!
+//! mimalloc (Leijen, Zorn & de Moura, "Mimalloc: Free List Sharding in
+//! Action", 2019) rather than the system allocator because the algebra
+//! builds and drops many small nodes: with glibc's malloc, allocation and
+//! free were a third of the time of a `dsolve` (perf), and mimalloc's
+//! thread-local free lists take about half of that off. Under
+//! `cfg(fuzzing)` (cargo fuzz builds with AddressSanitizer) it forwards to
+//! the system allocator instead, so that the sanitizer sees every
+//! allocation.
 //!
 //! It is a crate of its own because it is the one place odelab needs
 //! `unsafe` (implementing [`GlobalAlloc`] requires it); `odelab` itself
@@ -32,8 +41,14 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(missing_docs)]
 
-use std::alloc::{GlobalAlloc, Layout, System};
+use std::alloc::{GlobalAlloc, Layout};
 use std::cell::Cell;
+
+/// The allocator the counting one forwards to.
+#[cfg(not(fuzzing))]
+const INNER: mimalloc::MiMalloc = mimalloc::MiMalloc;
+#[cfg(fuzzing)]
+const INNER: std::alloc::System = std::alloc::System;
 
 thread_local! {
     /// Net bytes allocated by this thread since it started.
@@ -64,15 +79,15 @@ fn charge(bytes: isize) {
     let _ = ALLOCATED.try_with(|c| c.set(c.get().wrapping_add(bytes)));
 }
 
-/// The system allocator, counting.
+/// mimalloc (the system allocator when fuzzing), counting.
 pub struct Counting;
 
-// SAFETY: every method forwards to `System` with the caller's arguments
+// SAFETY: every method forwards to `INNER` with the caller's arguments
 // unchanged and only adds bookkeeping that neither allocates nor panics.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         // SAFETY: forwarded with the caller's guarantees.
-        let p = unsafe { System.alloc(layout) };
+        let p = unsafe { INNER.alloc(layout) };
         if !p.is_null() {
             count_allocation();
             charge(layout.size() as isize);
@@ -82,7 +97,7 @@ unsafe impl GlobalAlloc for Counting {
 
     unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
         // SAFETY: forwarded with the caller's guarantees.
-        let p = unsafe { System.alloc_zeroed(layout) };
+        let p = unsafe { INNER.alloc_zeroed(layout) };
         if !p.is_null() {
             count_allocation();
             charge(layout.size() as isize);
@@ -92,13 +107,13 @@ unsafe impl GlobalAlloc for Counting {
 
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         // SAFETY: forwarded with the caller's guarantees.
-        unsafe { System.dealloc(ptr, layout) };
+        unsafe { INNER.dealloc(ptr, layout) };
         charge(-(layout.size() as isize));
     }
 
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
         // SAFETY: forwarded with the caller's guarantees.
-        let p = unsafe { System.realloc(ptr, layout, new_size) };
+        let p = unsafe { INNER.realloc(ptr, layout, new_size) };
         if !p.is_null() {
             charge(new_size as isize - layout.size() as isize);
         }

@@ -139,6 +139,10 @@ impl Rat {
         if self.n == 0 {
             return Some(o);
         }
+        if self.d == o.d {
+            // (Integers, mostly: then nothing is left to reduce.)
+            return Rat::new(i128::from(self.n) + i128::from(o.n), i128::from(self.d));
+        }
         let (a, b, c, d) = (
             i128::from(self.n),
             i128::from(self.d),
@@ -154,6 +158,19 @@ impl Rat {
     }
 
     pub(super) fn mul(self, o: Rat) -> Option<Rat> {
+        if self.n == 0 || o.n == 0 {
+            return Some(Rat::ZERO);
+        }
+        if self == Rat::ONE {
+            return Some(o);
+        }
+        if o == Rat::ONE {
+            return Some(self);
+        }
+        if self.d == 1 && o.d == 1 {
+            let n = self.n.checked_mul(o.n).filter(|n| *n != i64::MIN)?;
+            return Some(Rat { n, d: 1 });
+        }
         Rat::new(
             i128::from(self.n) * i128::from(o.n),
             i128::from(self.d) * i128::from(o.d),
