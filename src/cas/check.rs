@@ -32,10 +32,10 @@ fn scan(e: &Expr) -> CasResult<()> {
     }
     if let Node::Pow(b, x) = e.node() {
         if let (Some(bn), Some(xn)) = (b.as_number(), x.as_number()) {
-            if bn.is_exact() && xn.is_exact() {
-                if xn.as_rational().is_some_and(|r| r.is_integer()) {
-                    return Err(CasError::ExponentTooLarge { expr: e.clone() });
-                }
+            // (A power with an exact integer exponent that the
+            // constructors left unevaluated was too large to evaluate.)
+            if bn.is_exact() && xn.is_exact() && xn.as_rational().is_some_and(|r| r.is_integer()) {
+                return Err(CasError::ExponentTooLarge { expr: e.clone() });
             }
         }
     }

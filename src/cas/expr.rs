@@ -907,12 +907,10 @@ fn simple_product(a: &Expr, b: &Expr) -> Option<Expr> {
     let pair = match (a.as_number(), b.as_number()) {
         (Some(n), None) if coefficient(n) && plain(b) => vec![a.clone(), b.clone()],
         (None, Some(n)) if coefficient(n) && plain(a) => vec![b.clone(), a.clone()],
-        (None, None) if plain(a) && plain(b) && a.base() != b.base() => {
-            match a.cmp_canonical(b) {
-                Ordering::Greater => vec![b.clone(), a.clone()],
-                _ => vec![a.clone(), b.clone()],
-            }
-        }
+        (None, None) if plain(a) && plain(b) && a.base() != b.base() => match a.cmp_canonical(b) {
+            Ordering::Greater => vec![b.clone(), a.clone()],
+            _ => vec![a.clone(), b.clone()],
+        },
         _ => return None,
     };
     Some(Expr::make(Node::Mul(pair)))
