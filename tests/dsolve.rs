@@ -310,6 +310,31 @@ fn bad_input_is_a_clear_error() {
     );
 }
 
+/// The figures of the classification, from `--json`.
+fn classification(args: &[&str]) -> String {
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    dsolve_command(&args, None, true, false).expect("solves")
+}
+
+#[test]
+fn the_classification_does_not_depend_on_the_equations_sign() {
+    // 4x'' + 8x' + 12x = 36: ωn = √(12/4) = √3, ζ = 8/(2√48) = 1/√3 = √3/3,
+    // ωd = √3·√(1 - 1/3) = √2. Multiplying the equation by -1 changes
+    // none of them (ζ = (a1/a2)/(2ωn) = 2/(2√3)); it gave ζ = -√3/3.
+    for equation in ["4*D2x + 8*Dx + 12*x = 36", "-4*D2x - 8*Dx - 12*x = -36"] {
+        let json = classification(&[equation, "x(0)=0", "Dx(0)=0"]);
+        assert!(json.contains("\"regime\":\"underdamped\""), "{json}");
+        assert!(json.contains("\"omega_n\":\"sqrt(3)\""), "{json}");
+        assert!(json.contains("\"zeta\":\"sqrt(3)/3\""), "{json}");
+        assert!(json.contains("\"omega_d\":\"sqrt(2)\""), "{json}");
+    }
+    // -x'' - 2x' - 5x = 0: r² + 2r + 5 = 0, r = -1 ± 2i; ωn = √5,
+    // ζ = 1/√5 = √5/5 (ζωn = 1, the decay rate), ωd = 2.
+    let json = classification(&["-D2x - 2*Dx - 5*x = 0"]);
+    assert!(json.contains("\"zeta\":\"sqrt(5)/5\""), "{json}");
+    assert!(json.contains("\"omega_d\":\"2\""), "{json}");
+}
+
 #[test]
 fn json_follows_the_contract() {
     let args: Vec<String> = ["D2x+16*x=0", "Dx(0)=6", "x(0)=0"]

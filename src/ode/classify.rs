@@ -1,5 +1,6 @@
 //! Damping classification of a second-order equation `a2 x'' + a1 x' +
-//! a0 x = f`: ωn = √(a0/a2), ζ = a1 / (2√(a0·a2)), ωd = ωn√(1 − ζ²), and
+//! a0 x = f`: ωn = √(a0/a2), ζ = (a1/a2) / (2ωn) (a1 / (2√(a0·a2)) when
+//! a2 > 0), ωd = ωn√(1 − ζ²), and
 //! the regime by the sign of the discriminant a1² − 4·a0·a2 — undamped,
 //! underdamped, critically damped, overdamped, or negatively damped
 //! (a1/a2 < 0: the response grows, as in the seed's `D2x - 4Dx + 16x`).
@@ -80,7 +81,16 @@ pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
     } else if a0.is_zero() {
         Expr::int(0)
     } else {
-        s(a1.divide(&Expr::int(2).times(&Expr::pow(a0.times(a2), Expr::frac(1, 2)))))
+        // ζ = (a1/a2) / (2ωn). With a2 > 0 that is a1/(2√(a0·a2)), the
+        // textbook form kept for display; with a2 < 0, √(a0·a2) = |a2|·ωn
+        // and the sign turns (-4x'' - 8x' - 12x = -36 is the same motion as
+        // 4x'' + 8x' + 12x = 36, and gave ζ = -√3/3).
+        let z = a1.divide(&Expr::int(2).times(&Expr::pow(a0.times(a2), Expr::frac(1, 2))));
+        s(if sign(a2, a) == Sign::Negative {
+            z.negate()
+        } else {
+            z
+        })
     };
     let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
     let stiffness = sign(&ratio, a);
