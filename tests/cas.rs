@@ -81,6 +81,18 @@ fn surds_are_reduced() {
     );
     check(&sqrt(Expr::int(2)).times(&sqrt(Expr::int(2))), "2");
     check(&sqrt(Expr::int(2)).times(&sqrt(Expr::int(6))), "2*sqrt(3)");
+    // Beyond a machine word: (2*3*7919)^2 * 1000003*1000033*1000037 (91
+    // bits; the three are primes past the trial division's 10 000, by
+    // SymPy's isprime), so the root is 47514*sqrt(1000073001431003663).
+    let big = Number::from_literal("2257745002584913529992257948").expect("digits");
+    check(&sqrt(Expr::num(big)), "47514*sqrt(1000073001431003663)");
+    // A cube root of the same shape: 2^3 * 7919^3 * 1000003*1000033 (82
+    // bits): 15838 * 1000036000099^(1/3).
+    let cube = Number::from_literal("3972982483085888098586728").expect("digits");
+    check(
+        &Expr::pow(Expr::num(cube), Expr::frac(1, 3)),
+        "15838*1000036000099^(1/3)",
+    );
 }
 
 #[test]

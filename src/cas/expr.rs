@@ -980,7 +980,7 @@ fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
         if let (Some(bn), Some(bd)) = (b.numer().to_u64(), b.denom().to_u64()) {
             if let Some(n) = bn.checked_mul(bd).filter(|n| *n < 100_000_000) {
                 // m = b, and n = m's numerator times its denominator.
-                let (outside, inside) = extract_root_u64(n, 2);
+                let (outside, inside) = extract_root_u64(n, 2, 2);
                 let c = coefficient.mul(&Number::frac(outside as i64, bd as i64));
                 if inside == 1 {
                     return Some(Expr::num(c));
@@ -1033,29 +1033,44 @@ fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
     }
     // Machine integers: the same trial division without allocating.
     if let Some(m) = n.to_u64() {
-        let (outside, inside) = extract_root_u64(m, q);
+        let (outside, inside) = extract_root_u64(m, q, 2);
         return Some((BigInt::from(outside), BigInt::from(inside)));
     }
     let mut inside = n.clone();
     let mut outside = BigInt::one();
-    let mut p = BigInt::from(2);
-    let limit = BigInt::from(10_000);
-    while p <= limit && &p * &p <= inside {
-        let pq = num_traits::pow::Pow::pow(&p, q);
+    for p in 2..=TRIAL_PRIMES_UP_TO {
+        // A remainder by a machine word first: p^q can divide only if p
+        // does (composite p never do, their primes' powers are gone), and
+        // the word remainder is far cheaper than p^q's (a 200-bit number
+        // took 10-20 ms per root, found by the grade fuzzer).
+        if !(&inside % p).is_zero() {
+            continue;
+        }
+        let pq = num_traits::pow::Pow::pow(BigInt::from(p), q);
         while (&inside % &pq).is_zero() {
             inside /= &pq;
-            outside *= &p;
+            outside *= p;
         }
-        p += 1;
+        if let Some(m) = inside.to_u64() {
+            let (more, rest) = extract_root_u64(m, q, p + 1);
+            return Some((outside * more, BigInt::from(rest)));
+        }
     }
     Some((outside, inside))
 }
 
-/// `extract_root` on a machine word.
-fn extract_root_u64(m: u64, q: u32) -> (u64, u64) {
+/// The trial division's bound: primes up to it are taken out of a root.
+const TRIAL_PRIMES_UP_TO: u64 = 10_000;
+
+/// `extract_root` on a machine word, trying divisors from `from` on.
+fn extract_root_u64(m: u64, q: u32, from: u64) -> (u64, u64) {
     let (mut inside, mut outside) = (m, 1u64);
-    let mut p = 2u64;
-    while p <= 10_000 && p.saturating_mul(p) <= inside {
+    let mut p = from;
+    while p <= TRIAL_PRIMES_UP_TO && p.saturating_mul(p) <= inside {
+        if inside % p != 0 {
+            p += 1;
+            continue;
+        }
         if let Some(pq) = p.checked_pow(q) {
             while inside % pq == 0 {
                 inside /= pq;
