@@ -388,6 +388,16 @@ impl Expr {
 
     /// A canonical sum.
     pub fn add(terms: Vec<Expr>) -> Expr {
+        if let [a, b] = terms.as_slice() {
+            if let Some(sum) = simple_sum(a, b) {
+                return sum;
+            }
+        }
+        Expr::add_by_rules(terms)
+    }
+
+    /// [`Expr::add`] without its shortcut for simple pairs.
+    fn add_by_rules(terms: Vec<Expr>) -> Expr {
         let mut constant: Option<Number> = None;
         let mut flat: Vec<Expr> = Vec::with_capacity(terms.len());
         let mut pending = terms;
@@ -545,6 +555,11 @@ impl Expr {
                 return product;
             }
         }
+        Expr::mul_by_rules(factors)
+    }
+
+    /// [`Expr::mul`] without its shortcut for simple pairs.
+    fn mul_by_rules(factors: Vec<Expr>) -> Expr {
         let mut coefficient = Coefficient::One;
         // The factors other than numbers, each read as base and exponent
         // where needed (a base with one exponent keeps its factor as it was).
@@ -892,8 +907,8 @@ impl Expr {
 /// exact exponent that is not an integer (`sqrt(3)`, `2^(1/3)`).
 /// `a*b` at once when the general rules have nothing to do: an exact
 /// number other than 0 and 1 times a factor that is neither a number, a
-/// product, a sum nor a power of a number, or two such factors with
-/// different bases. The result is what [`Expr::mul`]'s rules build (the
+/// product nor a sum, or two factors that are none of these nor powers
+/// of numbers, with different bases. The result is what [`Expr::mul`]'s rules build (the
 /// coefficient first, then the factors in canonical order); most products
 /// the solvers build are of this kind, and the rules' vectors and sorts
 /// cost more than the product itself.
@@ -904,9 +919,12 @@ fn simple_product(a: &Expr, b: &Expr) -> Option<Expr> {
         _ => true,
     };
     let coefficient = |n: &Number| n.is_exact() && !n.is_zero() && !n.is_one();
+    // A number times one power of a number (a surd, `0^(-1)`) is also
+    // left as it is: there is no second one to merge it with.
+    let single = |f: &Expr| !matches!(f.node(), Node::Num(_) | Node::Mul(_) | Node::Add(_));
     let pair = match (a.as_number(), b.as_number()) {
-        (Some(n), None) if coefficient(n) && plain(b) => vec![a.clone(), b.clone()],
-        (None, Some(n)) if coefficient(n) && plain(a) => vec![b.clone(), a.clone()],
+        (Some(n), None) if coefficient(n) && single(b) => vec![a.clone(), b.clone()],
+        (None, Some(n)) if coefficient(n) && single(a) => vec![b.clone(), a.clone()],
         (None, None) if plain(a) && plain(b) && a.base() != b.base() => match a.cmp_canonical(b) {
             Ordering::Greater => vec![b.clone(), a.clone()],
             _ => vec![a.clone(), b.clone()],
@@ -914,6 +932,33 @@ fn simple_product(a: &Expr, b: &Expr) -> Option<Expr> {
         _ => return None,
     };
     Some(Expr::make(Node::Mul(pair)))
+}
+
+/// `a + b` at once when the general rules have nothing to do: a number
+/// other than 0 and a term, or two terms that are not like terms, where
+/// no term is a number, a sum, or a product holding a sum (whose
+/// coefficient would be spread into it). The result is what
+/// [`Expr::add`]'s rules build: the terms as they are, in canonical order.
+fn simple_sum(a: &Expr, b: &Expr) -> Option<Expr> {
+    let term = |t: &Expr| {
+        !matches!(t.node(), Node::Num(_) | Node::Add(_)) && !t.coefficient_view().1.holds_sum()
+    };
+    let ordered = |x: &Expr, y: &Expr| match x.cmp_canonical(y) {
+        Ordering::Greater => vec![y.clone(), x.clone()],
+        _ => vec![x.clone(), y.clone()],
+    };
+    let pair = match (a.as_number(), b.as_number()) {
+        (Some(n), None) if !n.is_zero() && term(b) => ordered(a, b),
+        (None, Some(n)) if !n.is_zero() && term(a) => ordered(a, b),
+        (None, None) if term(a) && term(b) => {
+            if a.coefficient_view().1 == b.coefficient_view().1 {
+                return None;
+            }
+            ordered(a, b)
+        }
+        _ => return None,
+    };
+    Some(Expr::make(Node::Add(pair)))
 }
 
 fn surd_parts(f: &Expr) -> Option<(&Number, &Number)> {
@@ -1392,5 +1437,79 @@ impl Expr {
         }
         let mut left = limit;
         count(self, &mut left)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Expressions of every kind the shortcuts look at: numbers (exact,
+    /// zero, one, a float), symbols, constants, surds, an undefined
+    /// `0^(-1)`, powers, calls, products with and without a sum in them,
+    /// and sums.
+    fn pool() -> Vec<Expr> {
+        let x = Expr::sym("x");
+        let y = Expr::sym("y");
+        let sqrt = |n: i64| Expr::pow(Expr::int(n), Expr::frac(1, 2));
+        let atoms = vec![
+            Expr::int(0),
+            Expr::int(1),
+            Expr::int(-1),
+            Expr::int(3),
+            Expr::frac(-5, 2),
+            Expr::num(Number::float(0.5)),
+            Expr::num(Number::float(0.0)),
+            x.clone(),
+            y.clone(),
+            Expr::constant(Constant::Pi),
+            Expr::constant(Constant::I),
+            sqrt(2),
+            sqrt(3),
+            sqrt(6),
+            Expr::make(Node::Pow(Expr::int(0), Expr::int(-1))),
+            Expr::pow(x.clone(), Expr::int(2)),
+            Expr::pow(x.clone(), Expr::int(-1)),
+            Expr::pow(y.clone(), Expr::frac(1, 2)),
+            Expr::call(Func::Sin, vec![x.clone()]),
+            Expr::call(Func::Exp, vec![x.clone()]),
+            Expr::pow(Expr::call(Func::Sin, vec![x.clone()]), Expr::int(-2)),
+        ];
+        let mut all = atoms.clone();
+        for a in &atoms {
+            for b in [&x, &y, &atoms[3], &atoms[11]] {
+                all.push(Expr::mul_by_rules(vec![a.clone(), b.clone()]));
+                all.push(Expr::add_by_rules(vec![a.clone(), b.clone()]));
+            }
+        }
+        let sum = Expr::add_by_rules(vec![x.clone(), Expr::int(1)]);
+        all.push(Expr::mul_by_rules(vec![y.clone(), sum.clone()]));
+        all.push(Expr::mul_by_rules(vec![sum.clone(), sum]));
+        all
+    }
+
+    /// The shortcuts for pairs give exactly what the rules give, on every
+    /// pair of the pool in both orders.
+    #[test]
+    fn the_pair_shortcuts_agree_with_the_rules() {
+        let pool = pool();
+        let mut taken = (0, 0);
+        for a in &pool {
+            for b in &pool {
+                let rules = Expr::mul_by_rules(vec![a.clone(), b.clone()]);
+                if let Some(quick) = simple_product(a, b) {
+                    assert_eq!(quick, rules, "{a:?} * {b:?}");
+                    taken.0 += 1;
+                }
+                let rules = Expr::add_by_rules(vec![a.clone(), b.clone()]);
+                if let Some(quick) = simple_sum(a, b) {
+                    assert_eq!(quick, rules, "{a:?} + {b:?}");
+                    taken.1 += 1;
+                }
+            }
+        }
+        // Both shortcuts were taken often enough for this to mean
+        // something.
+        assert!(taken.0 > 1000 && taken.1 > 1000, "{taken:?}");
     }
 }
