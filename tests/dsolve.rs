@@ -335,6 +335,50 @@ fn the_classification_does_not_depend_on_the_equations_sign() {
     assert!(json.contains("\"omega_d\":\"2\""), "{json}");
 }
 
+/// ζ and ωd by the textbook formulas, simplified, against what the
+/// classification gives (it takes square roots of ζ² and ωd² when those
+/// are rationals), on every combination of the seeds' kinds of
+/// coefficient: leads of either sign, damping with and without a surd,
+/// stiffness from 1 to 16.
+#[test]
+fn the_damping_figures_follow_the_textbook_formulas() {
+    use odelab::cas::{simplify, Assumptions, Expr};
+    use odelab::ode::{classify::classify, input, linear};
+    let a = Assumptions::new();
+    let mut compared = 0;
+    for lead in ["", "4*", "1/2*", "-2*"] {
+        for damping in [
+            "4*Dx",
+            "8*sqrt(3)*Dx",
+            "20*Dx",
+            "2*Dx",
+            "3*sqrt(2)*Dx",
+            "-Dx",
+        ] {
+            for stiffness in ["16*x", "12*x", "x", "3*x"] {
+                let equation = format!("{lead}D2x + {damping} + {stiffness} = 0");
+                let parsed = input::from_strings(std::slice::from_ref(&equation)).expect("parses");
+                let ode = linear::extract(&parsed.equations[0], "x", &parsed.var).expect("linear");
+                let Some(c) = classify(&ode, &a) else {
+                    panic!("{equation}: no classification");
+                };
+                let (a0, a1, a2) = (&ode.coeffs[0], &ode.coeffs[1], &ode.coeffs[2]);
+                let half = Expr::frac(1, 2);
+                let omega_n = simplify(&Expr::pow(a0.divide(a2), half.clone()), &a);
+                let zeta = simplify(&a1.divide(a2).divide(&Expr::int(2).times(&omega_n)), &a);
+                assert_eq!(c.zeta, zeta, "{equation}: zeta");
+                if let Some(omega_d) = &c.omega_d {
+                    let one_minus = Expr::int(1).minus(&zeta.times(&zeta));
+                    let expected = simplify(&omega_n.times(&Expr::pow(one_minus, half)), &a);
+                    assert_eq!(omega_d, &expected, "{equation}: omega_d");
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, 96);
+}
+
 #[test]
 fn json_follows_the_contract() {
     let args: Vec<String> = ["D2x+16*x=0", "Dx(0)=6", "x(0)=0"]

@@ -73,6 +73,20 @@ pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
     let s = |e: Expr| cas::simplify(&e, a);
     let ratio = a0.divide(a2);
     let omega_n = s(Expr::pow(ratio.clone(), Expr::frac(1, 2)));
+    // ζ² = a1²/(4·a0·a2), a rational for every numeric equation whose
+    // coefficients are rationals or multiples of one surd (the seeds'):
+    // then ζ and ωd are square roots of non-negative rationals, whose
+    // canonical form is unique, and taking them is cheaper than
+    // simplifying the quotients of surds in the textbook formulas (which
+    // give the same numbers: `tests/dsolve.rs` holds the two together).
+    let zeta_squared = (!a0.is_zero())
+        .then(|| a1.times(a1).divide(&Expr::int(4).times(&a0.times(a2))))
+        .filter(|z| {
+            z.as_number()
+                .is_some_and(|n| n.is_exact() && !n.is_negative())
+        })
+        .filter(|_| ratio.as_number().is_some_and(|n| !n.is_negative()));
+    let root = |e: Expr| Expr::pow(e, Expr::frac(1, 2));
     // No stiffness term (a0 = 0): omega_n = 0 and zeta = c/(2*sqrt(k*m)) is
     // infinite, shown as MATLAB shows it (with no damping either, zeta = 0
     // as for every undamped equation).
@@ -85,12 +99,15 @@ pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
         // textbook form kept for display; with a2 < 0, √(a0·a2) = |a2|·ωn
         // and the sign turns (-4x'' - 8x' - 12x = -36 is the same motion as
         // 4x'' + 8x' + 12x = 36, and gave ζ = -√3/3).
-        let z = a1.divide(&Expr::int(2).times(&Expr::pow(a0.times(a2), Expr::frac(1, 2))));
-        s(if sign(a2, a) == Sign::Negative {
-            z.negate()
-        } else {
-            z
-        })
+        let negative = |e: &Expr| sign(e, a) == Sign::Negative;
+        match &zeta_squared {
+            Some(z2) if negative(&a1.divide(a2)) => root(z2.clone()).negate(),
+            Some(z2) => root(z2.clone()),
+            None => {
+                let z = a1.divide(&Expr::int(2).times(&root(a0.times(a2))));
+                s(if negative(a2) { z.negate() } else { z })
+            }
+        }
     };
     let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
     let stiffness = sign(&ratio, a);
@@ -130,10 +147,11 @@ pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
         if a0.is_zero() {
             return Expr::int(0);
         }
-        s(omega_n.times(&Expr::pow(
-            Expr::int(1).minus(&zeta.times(&zeta)),
-            Expr::frac(1, 2),
-        )))
+        match &zeta_squared {
+            // ωd² = ωn²·(1 − ζ²), a rational too.
+            Some(z2) => root(ratio.times(&Expr::int(1).minus(z2))),
+            None => s(omega_n.times(&root(Expr::int(1).minus(&zeta.times(&zeta))))),
+        }
     });
     Some(Classification {
         regime,
