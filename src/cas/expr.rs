@@ -630,6 +630,10 @@ impl Expr {
         }
         pairs.sort_by(|a, b| a.base().cmp_canonical(b.base()));
         let mut out: Vec<Expr> = Vec::with_capacity(pairs.len());
+        // Whether some factor pushed has another base than its group (a
+        // power that split, or one that the power rules rewrote): only
+        // then can two factors of `out` share a base.
+        let mut rebased = false;
         let mut i = 0;
         while i < pairs.len() {
             let mut j = i + 1;
@@ -648,6 +652,7 @@ impl Expr {
                 Node::Num(_) => coefficient.times(&p),
                 Node::Mul(inner) => {
                     // A power that split (surds: 12^(1/2) = 2*3^(1/2)).
+                    rebased = true;
                     for f in inner {
                         match f.node() {
                             Node::Num(_) => coefficient.times(f),
@@ -655,7 +660,10 @@ impl Expr {
                         }
                     }
                 }
-                _ => out.push(p),
+                _ => {
+                    rebased |= p.base() != pairs[i].base();
+                    out.push(p);
+                }
             }
             i = j;
         }
@@ -665,9 +673,12 @@ impl Expr {
         out.sort_by(|a, b| a.cmp_canonical(b));
         // Factors that split could repeat a base (anywhere in the order:
         // sin(x)^-2 and sin(x) need not be neighbours); merge once more.
-        let mut bases: Vec<&Expr> = out.iter().map(Expr::base).collect();
-        bases.sort_by(|a, b| a.cmp_canonical(b));
-        if bases.windows(2).any(|w| w[0] == w[1]) {
+        let repeats = rebased && {
+            let mut bases: Vec<&Expr> = out.iter().map(Expr::base).collect();
+            bases.sort_by(|a, b| a.cmp_canonical(b));
+            bases.windows(2).any(|w| w[0] == w[1])
+        };
+        if repeats {
             let mut again = out;
             again.push(coefficient.into_expr());
             return Expr::mul(again);
