@@ -886,11 +886,19 @@ impl Expr {
     /// powers and products by their bases, sums, calls.
     pub fn cmp_canonical(&self, other: &Expr) -> Ordering {
         match (self.node(), other.node()) {
+            // By value as a float (NaN last), the inexact first, and two
+            // exact numbers with one float by their exact values: the
+            // order of a key, so a total order. (`partial_cmp` with NaN
+            // as equal to everything was not one: NaN = 2.0, NaN < 1 and
+            // 1 < 2.0, and the sort panicked, found by the grade fuzzer.)
             (Node::Num(a), Node::Num(b)) => a
                 .to_f64()
-                .partial_cmp(&b.to_f64())
-                .unwrap_or(Ordering::Equal)
-                .then_with(|| a.is_exact().cmp(&b.is_exact())),
+                .total_cmp(&b.to_f64())
+                .then_with(|| a.is_exact().cmp(&b.is_exact()))
+                .then_with(|| match (a.as_rational(), b.as_rational()) {
+                    (Some(x), Some(y)) => x.cmp(y),
+                    _ => Ordering::Equal,
+                }),
             (Node::Const(a), Node::Const(b)) => a.cmp(b),
             (Node::Sym(a), Node::Sym(b)) => a.cmp(b),
             // A power sorts with its base, then by exponent.
@@ -1497,6 +1505,74 @@ mod tests {
         all.push(Expr::mul_by_rules(vec![y.clone(), sum.clone()]));
         all.push(Expr::mul_by_rules(vec![sum.clone(), sum]));
         all
+    }
+
+    /// `cmp_canonical` is a total order (sorting panics on one that is
+    /// not): antisymmetric and transitive on every triple of the pool,
+    /// with NaN, infinities, huge exact numbers that are one float, and
+    /// powers next to symbols and calls added.
+    #[test]
+    fn the_canonical_order_is_a_total_order() {
+        let huge = |digits: &str| {
+            // m·10^k beyond a float's range, as `72e707` is typed.
+            let (m, k) = digits.split_once('e').unwrap_or((digits, "0"));
+            let m = Number::from_literal(m.trim_start_matches('-')).expect("digits");
+            let sign = if digits.starts_with('-') { -1 } else { 1 };
+            let ten = Number::int(10)
+                .powi(k.parse().expect("exponent"))
+                .expect("a power");
+            Expr::num(m.mul(&ten).mul(&Number::int(sign)))
+        };
+        let mut pool = pool();
+        pool.extend([
+            Expr::num(Number::float(f64::NAN)),
+            Expr::num(Number::float(f64::INFINITY)),
+            Expr::num(Number::float(f64::NEG_INFINITY)),
+            Expr::num(Number::float(2.0)),
+            Expr::num(Number::float(1.0)),
+            huge("72e707"),
+            huge("73e707"),
+            huge("-72e707"),
+            huge("100000000000000000000000000000001"),
+            huge("100000000000000000000000000000002"),
+            Expr::pow(Expr::sym("z"), Expr::int(3)),
+            Expr::pow(Expr::call(Func::Cos, vec![Expr::sym("x")]), Expr::int(2)),
+            Expr::pow(Expr::constant(Constant::Pi), Expr::int(2)),
+            Expr::call(Func::Cos, vec![Expr::sym("x")]),
+            Expr::fun("f", 1, Expr::sym("t")),
+            Expr::pow(Expr::fun("f", 0, Expr::sym("t")), Expr::int(2)),
+        ]);
+        let order: Vec<Vec<Ordering>> = pool
+            .iter()
+            .map(|a| pool.iter().map(|b| a.cmp_canonical(b)).collect())
+            .collect();
+        let n = pool.len();
+        for i in 0..n {
+            for j in 0..n {
+                assert_eq!(
+                    order[i][j],
+                    order[j][i].reverse(),
+                    "{:?} vs {:?}",
+                    pool[i],
+                    pool[j]
+                );
+                if order[i][j] == Ordering::Greater {
+                    continue;
+                }
+                for k in 0..n {
+                    if order[j][k] != Ordering::Greater {
+                        assert_ne!(
+                            order[i][k],
+                            Ordering::Greater,
+                            "{:?} <= {:?} <= {:?}",
+                            pool[i],
+                            pool[j],
+                            pool[k]
+                        );
+                    }
+                }
+            }
+        }
     }
 
     /// The shortcuts for pairs give exactly what the rules give, on every
