@@ -922,15 +922,13 @@ impl Expr {
     }
 }
 
-/// A surd's exact base and exponent: a power of an exact number to an
-/// exact exponent that is not an integer (`sqrt(3)`, `2^(1/3)`).
 /// `a*b` at once when the general rules have nothing to do: an exact
 /// number other than 0 and 1 times a factor that is neither a number, a
 /// product nor a sum, or two factors that are none of these nor powers
-/// of numbers, with different bases. The result is what [`Expr::mul`]'s rules build (the
-/// coefficient first, then the factors in canonical order); most products
-/// the solvers build are of this kind, and the rules' vectors and sorts
-/// cost more than the product itself.
+/// of numbers, with different bases. The result is what [`Expr::mul`]'s
+/// rules build (the coefficient first, then the factors in canonical
+/// order); most products the solvers build are of this kind, and the
+/// rules' vectors and sorts cost more than the product itself.
 fn simple_product(a: &Expr, b: &Expr) -> Option<Expr> {
     let plain = |f: &Expr| match f.node() {
         Node::Num(_) | Node::Mul(_) | Node::Add(_) => false,
@@ -980,6 +978,8 @@ fn simple_sum(a: &Expr, b: &Expr) -> Option<Expr> {
     Some(Expr::make(Node::Add(pair)))
 }
 
+/// A surd's exact base and exponent: a power of an exact number to an
+/// exact exponent that is not an integer (`sqrt(3)`, `2^(1/3)`).
 fn surd_parts(f: &Expr) -> Option<(&Number, &Number)> {
     let Node::Pow(b, e) = f.node() else {
         return None;

@@ -229,10 +229,9 @@ fn substitute(rep: &[char], s: &[char], caps: &[usize], out: &mut Vec<char>) -> 
 
 /// Replace the matches of `re` in `s`. Empty matches are skipped unless
 /// `empty` (MATLAB's default 'noemptymatch': `regexprep('abc', 'x*', '-')`
-/// is 'abc').
-/// The text with matches replaced; refused when it would outgrow the
-/// budget's array limit (a replacement of 10^4 characters for each of
-/// 10^5 matches asked for 6.5 GB in one go).
+/// is 'abc'). Refused when the text would outgrow the budget's array
+/// limit (a replacement of 10^4 characters for each of 10^5 matches
+/// asked for 6.5 GB in one go).
 fn replace(s: &[char], re: &Regex, rep: &[char], once: bool, empty: bool) -> EvalResult<Vec<char>> {
     let mut out = Vec::with_capacity(s.len());
     let mut pos = 0;
