@@ -708,3 +708,49 @@ fn user_function_errors_read_exactly_as_from_the_interpreter() {
         assert_eq!(on, off, "{script:?}");
     }
 }
+
+/// Products with a constant left matrix (`Instr::MatMulConst`) skip and
+/// sum exactly as the interpreter's `ops::matmul` does: zeros, negative
+/// zeros and infinities in the right matrix, several right columns, and
+/// and an inner dimension past the gathered column (17 > 16), which
+/// keeps the general product.
+#[test]
+fn constant_matrix_products_match_the_interpreter_on_zeros_and_infinities() {
+    let setups = [
+        "A = [0.1 -0.2 0.7; 0 3 -1; 1e300 1 1e-300]; f = @(t,y) A*[y(1); 0; y(2)] + [0; 0; y(3)];",
+        "A = [0.1 0.2 0.3; 1/3 1/7 1/9; 1e16 1 -1e16]; f = @(t,y) A*y;",
+        "function d = g(t, y, A)\n  P = A*[y(1) y(2); y(3) 0; -y(1) y(2)];\n  d = [P(1,1); P(2,2); P(1,2) + P(2,1)];\nend\nA = [1 2 3; -4 5 -6]; f = @(t,y) g(t, y, A);",
+        "A = reshape(1:51, 3, 17) - 20; f = @(t,y) A*[y; y; y; y; y; y(1:2)];",
+    ];
+    let states: [&[f64]; 6] = [
+        &[0.0, 0.0, 0.0],
+        &[-0.0, 1.0, -0.0],
+        &[f64::INFINITY, 0.0, 1.0],
+        &[1.0, f64::NEG_INFINITY, 0.0],
+        &[1e308, 1e308, -1e308],
+        &[0.25, -3.5, 7.0],
+    ];
+    for setup in setups {
+        let (mut it, f) = handle(setup);
+        let mut c = NativeFn::compile(&mut it, &f, 3, &[], 3)
+            .unwrap_or_else(|why| panic!("{setup:?} was not compiled: {why}"));
+        let wide = setup.contains("17");
+        assert_eq!(
+            c.listing().contains("MatMulConst"),
+            !wide,
+            "{}",
+            c.listing()
+        );
+        let mut out = [0.0; 3];
+        for y in states {
+            let want = interpreted(&mut it, &f, 0.0, y, &[]).expect("interpreted");
+            match c.eval(0.0, y, &mut out) {
+                Ok(()) => assert!(
+                    same_bits(&out, &want),
+                    "{setup:?} at {y:?}: compiled {out:?}, interpreted {want:?}"
+                ),
+                Err(_) => panic!("{setup:?} at {y:?}: stepped aside"),
+            }
+        }
+    }
+}

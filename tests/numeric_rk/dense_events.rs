@@ -35,6 +35,29 @@ fn dense_output_is_accurate_between_steps() {
     }
 }
 
+/// The points `[t, y]` holds between steps (Refine, or a longer tspan)
+/// come from the same interpolant `deval` evaluates: the same bits.
+#[test]
+fn refined_and_requested_output_is_the_dense_output() {
+    for method in [ode45(), ode23()] {
+        for p in &problems() {
+            let refine = Options {
+                refine: Some(4),
+                ..tols(1e-6, 1e-9)
+            };
+            let sol = run(&method, p, &refine);
+            assert!(sol.len() > sol.mesh_t().len(), "{}", method.name());
+            let y = deval(&sol, &sol.t).unwrap();
+            assert_eq!(y, sol.y, "{} on {}", method.name(), p.name);
+            let tspan: Vec<f64> = (0..=40).map(|k| p.tspan[1] * k as f64 / 40.0).collect();
+            let at = solve(&method, p.f, &tspan, p.y0, &tols(1e-6, 1e-9), None).unwrap();
+            assert_eq!(at.t, tspan);
+            let y = deval(&at, &at.t).unwrap();
+            assert_eq!(y, at.y, "{} on {} at tspan", method.name(), p.name);
+        }
+    }
+}
+
 #[test]
 fn ode45_interpolant_is_fourth_order() {
     // Halving the step of one DP5 step scales the interpolation error at

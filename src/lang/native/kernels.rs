@@ -373,17 +373,17 @@ pub fn binary(op: BinKind, x: f64, y: f64) -> Option<f64> {
 /// answers with a complex number).
 #[inline(always)]
 pub fn unary(op: UnKind, x: f64) -> Option<f64> {
-    let in_unit = (-1.0..=1.0).contains(&x) || x.is_nan();
-    let non_negative = x >= 0.0 || x.is_nan();
+    let in_unit = || (-1.0..=1.0).contains(&x) || x.is_nan();
+    let non_negative = || x >= 0.0 || x.is_nan();
     Some(match op {
         UnKind::Neg => -x,
         UnKind::Not => truth(x == 0.0),
-        UnKind::Sqrt if non_negative => x.sqrt(),
-        UnKind::Log if non_negative => x.ln(),
-        UnKind::Log10 if non_negative => x.log10(),
-        UnKind::Log2 if non_negative => x.log2(),
-        UnKind::Asin if in_unit => x.asin(),
-        UnKind::Acos if in_unit => x.acos(),
+        UnKind::Sqrt if non_negative() => x.sqrt(),
+        UnKind::Log if non_negative() => x.ln(),
+        UnKind::Log10 if non_negative() => x.log10(),
+        UnKind::Log2 if non_negative() => x.log2(),
+        UnKind::Asin if in_unit() => x.asin(),
+        UnKind::Acos if in_unit() => x.acos(),
         UnKind::Sqrt | UnKind::Log | UnKind::Log10 | UnKind::Log2 | UnKind::Asin | UnKind::Acos => {
             return None
         }

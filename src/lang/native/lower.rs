@@ -51,7 +51,7 @@ use super::super::ops;
 use super::super::range::make_range;
 use super::super::value::Value;
 use super::kernels::{self, BinKind, Builtin as Kernel, UnKind};
-use super::vm::{Instr, Reg};
+use super::vm::{self, Instr, Reg};
 
 mod statements;
 
@@ -530,6 +530,9 @@ impl Builder<'_> {
                 if values.iter().any(|x| !x.is_finite()) {
                     return Err("a constant matrix with Inf or NaN in a product".into());
                 }
+                if m <= vm::MAT_CONST_INNER && m > 0 {
+                    return self.matmul_const(&a, &values, b, (n, m, p));
+                }
                 false
             }
         };
@@ -545,6 +548,36 @@ impl Builder<'_> {
                 m,
                 p,
                 check_left,
+            });
+        }
+        Ok(block(dst, n, p))
+    }
+
+    /// `a * b` for a constant `a` (`n×m`, column-major `values`, finite).
+    fn matmul_const(
+        &mut self,
+        a: &Operand,
+        values: &[f64],
+        b: Operand,
+        (n, m, p): (usize, usize, usize),
+    ) -> Lower<Operand> {
+        // Keyed by the constant's registers, as `Instr::MatMul` is, so that
+        // the same product is computed once.
+        let xa = self.regs_of(a)?.0;
+        let (xb, _, _) = self.regs_of(&b)?;
+        let (dst, new) = self.result(Key::MatMul(xa, xb.clone(), n), n * p)?;
+        if new {
+            let mut rows = Vec::with_capacity(n * m);
+            for i in 0..n {
+                rows.extend((0..m).map(|k| values[k * n + i]));
+            }
+            self.code.push(Instr::MatMulConst {
+                dst,
+                a: rows.into(),
+                b: xb.iter().copied().collect(),
+                n,
+                m,
+                p,
             });
         }
         Ok(block(dst, n, p))

@@ -153,7 +153,30 @@ pub enum Instr {
         /// through nalgebra, in another order).
         check_left: bool,
     },
+    /// [`Instr::MatMul`] with a constant left matrix (finite, checked when
+    /// compiling), held by value and row by row, so that each result is
+    /// one pass over a contiguous row and a column of the right matrix
+    /// gathered once: the same products, skipped and summed in the same
+    /// order.
+    MatMulConst {
+        /// First result register (`n*p` of them).
+        dst: Reg,
+        /// The left matrix, row-major: `a[i * m + k]`.
+        a: Box<[f64]>,
+        /// The right matrix (column-major list of `m*p` registers).
+        b: Box<[Reg]>,
+        /// Rows of the left matrix.
+        n: usize,
+        /// Columns of the left matrix, at most [`MAT_CONST_INNER`].
+        m: usize,
+        /// Columns of the right matrix.
+        p: usize,
+    },
 }
+
+/// Longest inner dimension of an [`Instr::MatMulConst`]: a column of the
+/// right matrix is gathered into a buffer of this size.
+pub const MAT_CONST_INNER: usize = 16;
 
 impl Instr {
     /// `dst = op(a, b)` on scalars, by its own instruction when it has one.
@@ -267,9 +290,39 @@ pub fn run(code: &[Instr], regs: &mut [f64]) -> Result<(), StepAside> {
                     }
                 }
             }
+            Instr::MatMulConst { dst, a, b, n, m, p } => {
+                matmul_const(regs, *dst as usize, a, b, (*n, *m, *p));
+            }
         }
     }
     Ok(())
+}
+
+/// The product of [`Instr::MatMulConst`].
+#[inline]
+fn matmul_const(
+    regs: &mut [f64],
+    dst: usize,
+    a: &[f64],
+    b: &[Reg],
+    (n, m, p): (usize, usize, usize),
+) {
+    let mut x = [0.0; MAT_CONST_INNER];
+    let x = &mut x[..m];
+    for j in 0..p {
+        for (xk, &r) in x.iter_mut().zip(&b[j * m..(j + 1) * m]) {
+            *xk = regs[r as usize];
+        }
+        for (i, row) in a.chunks_exact(m).take(n).enumerate() {
+            let mut acc = 0.0;
+            for (&aik, &xk) in row.iter().zip(x.iter()) {
+                if xk != 0.0 {
+                    acc += aik * xk;
+                }
+            }
+            regs[dst + j * n + i] = acc;
+        }
+    }
 }
 
 /// A scalar's truth for `&&`/`||`: NaN is the interpreter's error.

@@ -37,9 +37,11 @@
 //! Cost: after the right-hand side, the work of a step is its stage
 //! combinations (`stages.rs`), one pass over the components that forms
 //! and weighs the error estimate together, one for the stiffness test,
-//! the interpolant at the Refine points and the appends to the output —
-//! no allocation (the output vectors grow geometrically, starting from
-//! room for the steps MaxStep allows) and no temporary vector. Every sum
+//! the step's interpolant as a polynomial in `s` (formed once, MATLAB's
+//! `ntrp45` form) and its values at the Refine points, and the appends
+//! to the output — no allocation (the output vectors grow geometrically,
+//! starting from room for 256 steps or the steps MaxStep allows) and no
+//! temporary vector. Every sum
 //! is formed in the same order as a plain loop over the stages would form
 //! it, so these are the bits of the straightforward code; the one `powf`
 //! per step stays, since no cheaper formula has its exact results.
@@ -141,10 +143,12 @@ pub fn solve<R: Rhs>(
     let b = Weights::new(&method.b()[..s - 1], n);
     let error_weights = Weights::new(&ad.error, n);
     let mut rec = Recorder::new(method, ad, n, t0, y0);
-    // About as many steps as MaxStep allows, so that short runs do not
-    // grow their vectors step by step.
+    // At least as many steps as MaxStep allows, and no fewer than 256
+    // (MATLAB's `ode45.m` starts from a chunk of 100 and grows by
+    // chunks): most runs then never copy their output, and the room is
+    // only address space until used.
     rec.reserve(
-        ((tf - t0).abs() / hmax).min(1e4) as usize + 2,
+        ((tf - t0).abs() / hmax).clamp(256.0, 1e4) as usize + 2,
         if tspan.len() > 2 { 0 } else { refine },
     );
     let pow = ad.exponent;
@@ -163,6 +167,8 @@ pub fn solve<R: Rhs>(
     };
 
     let mut stiffness = StiffnessTest::new(method, n);
+    // The step's interpolant for event location.
+    let mut event_q = Vec::new();
     let mut t = t0;
     let mut y = y0.to_vec();
     let mut ynew = vec![0.0; n];
@@ -224,8 +230,9 @@ pub fn solve<R: Rhs>(
 
         let mut stop = None;
         if let Some(ev) = events.as_mut() {
-            let (k, y_start) = (&work.k, &y);
-            let dense = |x: f64, out: &mut [f64]| ad.interpolate(y_start, k, h, (x - t) / h, out);
+            ad.polynomial(&work.k, h, n, &mut event_q);
+            let (q, y_start) = (&event_q, &y);
+            let dense = |x: f64, out: &mut [f64]| ad.value(q, y_start, (x - t) / h, out);
             let view = StepView {
                 t,
                 y: &y,
@@ -259,6 +266,7 @@ pub fn solve<R: Rhs>(
             });
         }
         if tspan.len() > 2 {
+            let mut prepared = false;
             while next < tspan.len() {
                 let tn = tspan[next];
                 if tdir * (tnew - tn) < 0.0 {
@@ -270,12 +278,19 @@ pub fn solve<R: Rhs>(
                 if tn == tnew {
                     rec.output(tn, &ynew);
                 } else {
-                    rec.output_interpolated(tn, t, &y, h, &work.k);
+                    if !prepared {
+                        rec.prepare(h, &work.k);
+                        prepared = true;
+                    }
+                    rec.output_interpolated(tn, t, &y, h);
                 }
                 next += 1;
             }
         } else {
-            rec.output_refined(refine, t, tnew, &y, h, &work.k);
+            if refine > 1 {
+                rec.prepare(h, &work.k);
+                rec.output_refined(refine, t, tnew, &y, h);
+            }
             rec.output(tnew, &ynew);
         }
 
@@ -304,10 +319,11 @@ pub fn solve<R: Rhs>(
 /// `t + c_i (te - t)`, as MATLAB does, so the interpolant of the shortened
 /// step is the same polynomial.
 fn refit(method: &Tableau, ad: &Adaptive, t: f64, h: f64, te: f64, k: &mut [f64], n: usize) {
-    let old = k.to_vec();
+    let mut q = Vec::new();
+    ad.polynomial(k, 1.0, n, &mut q);
     for (i, &c) in method.c().iter().enumerate().skip(1) {
         let s = (t + (te - t) * c - t) / h;
-        ad.derivative(&old, s, &mut k[i * n..(i + 1) * n]);
+        ad.slope(&q, s, &mut k[i * n..(i + 1) * n]);
     }
 }
 
@@ -558,6 +574,8 @@ struct Recorder<'t> {
     ad: &'t Adaptive,
     n: usize,
     sol: Solution,
+    /// The current step's interpolant ([`Adaptive::polynomial`]).
+    q: Vec<f64>,
 }
 
 impl<'t> Recorder<'t> {
@@ -573,7 +591,12 @@ impl<'t> Recorder<'t> {
             interpolant: Some(Interpolant::RungeKutta(Arc::clone(ad))),
         };
         let sol = Solution::new(n, vec![t0], y0.to_vec(), mesh);
-        Recorder { ad, n, sol }
+        Recorder {
+            ad,
+            n,
+            sol,
+            q: Vec::new(),
+        }
     }
 
     /// Room for `steps` steps with `rows` output rows each, within
@@ -606,36 +629,37 @@ impl<'t> Recorder<'t> {
         short::push(&mut self.sol.y, y);
     }
 
-    /// The interpolant at `x` in the step of length `h` from `(t, y)`,
-    /// written straight into the output.
-    fn output_interpolated(&mut self, x: f64, t: f64, y: &[f64], h: f64, k: &[f64]) {
+    /// Form the interpolant of the step of length `h` with stage slopes
+    /// `k`, for the outputs that follow.
+    fn prepare(&mut self, h: f64, k: &[f64]) {
+        self.ad.polynomial(k, h, self.n, &mut self.q);
+    }
+
+    /// The interpolant ([`Self::prepare`]d) at `x` in the step of length
+    /// `h` from `(t, y)`, written straight into the output.
+    fn output_interpolated(&mut self, x: f64, t: f64, y: &[f64], h: f64) {
         let start = self.sol.y.len();
-        short::push(&mut self.sol.y, y);
+        self.sol.y.resize(start + self.n, 0.0);
         self.ad
-            .interpolate_rows(k, h, &[(x - t) / h], &mut self.sol.y[start..]);
+            .value(&self.q, y, (x - t) / h, &mut self.sol.y[start..]);
         self.sol.t.push(x);
     }
 
     /// The `refine - 1` points that divide the step from `(t, y)` to
-    /// `tnew` (of length `h`) evenly, by the interpolant.
-    fn output_refined(&mut self, refine: usize, t: f64, tnew: f64, y: &[f64], h: f64, k: &[f64]) {
-        const BATCH: usize = 16;
-        let mut j = 1;
-        while j < refine {
-            let mut s = [0.0; BATCH];
-            let count = (refine - j).min(BATCH);
+    /// `tnew` (of length `h`) evenly, by the ([`Self::prepare`]d)
+    /// interpolant.
+    fn output_refined(&mut self, refine: usize, t: f64, tnew: f64, y: &[f64], h: f64) {
+        let n = self.n;
+        for j in 1..refine {
+            let tr = t + (tnew - t) * (j as f64 / refine as f64);
+            self.sol.t.push(tr);
             let start = self.sol.y.len();
-            for (i, si) in s[..count].iter_mut().enumerate() {
-                let tr = t + (tnew - t) * ((j + i) as f64 / refine as f64);
-                *si = (tr - t) / h;
-                self.sol.t.push(tr);
-                short::push(&mut self.sol.y, y);
-            }
+            self.sol.y.resize(start + n, 0.0);
             self.ad
-                .interpolate_rows(k, h, &s[..count], &mut self.sol.y[start..]);
-            j += count;
+                .value(&self.q, y, (tr - t) / h, &mut self.sol.y[start..]);
         }
     }
+
     fn event(&mut self, te: f64, ye: &[f64], ie: usize) {
         debug_assert_eq!(ye.len(), self.n);
         self.sol.te.push(te);

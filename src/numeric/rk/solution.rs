@@ -278,6 +278,7 @@ impl Solution {
         let last = mesh.t.len() - 1;
         let per_step = mesh.stages * n;
         let mut out = vec![0.0; x.len() * n];
+        let (mut q, mut q_step) = (Vec::new(), None);
         for (&xi, row) in x.iter().zip(out.chunks_mut(n.max(1))) {
             let inside = dir * (xi - from) >= 0.0 && dir * (xi - to) <= 0.0;
             if !inside {
@@ -302,9 +303,17 @@ impl Solution {
             let s = (xi - t0) / h;
             let k = &mesh.k[step * per_step..(step + 1) * per_step];
             match interp {
-                Interpolant::RungeKutta(ad) if derivative => ad.derivative(k, s, row),
                 Interpolant::RungeKutta(ad) => {
-                    ad.interpolate(&mesh.y[step * n..(step + 1) * n], k, h, s, row);
+                    // Points in the same step share its polynomial.
+                    if q_step != Some(step) {
+                        ad.polynomial(k, if derivative { 1.0 } else { h }, n, &mut q);
+                        q_step = Some(step);
+                    }
+                    if derivative {
+                        ad.slope(&q, s, row);
+                    } else {
+                        ad.value(&q, &mesh.y[step * n..(step + 1) * n], s, row);
+                    }
                 }
                 Interpolant::BackwardDifferences => {
                     let end = &mesh.y[(step + 1) * n..(step + 2) * n];

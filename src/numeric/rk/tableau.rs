@@ -52,9 +52,15 @@ pub(crate) struct Adaptive {
     pub(crate) refine: usize,
     /// `bi[i][j]` multiplies `s^(j+1) h k[i]` in `y(t + s h)`.
     pub(crate) interpolant: Vec<Vec<f64>>,
-    /// The same, laid out for evaluation.
-    lanes: Lanes,
+    /// `interpolant` padded to [`MAX_DEGREE`] powers per stage.
+    padded: Vec<[f64; MAX_DEGREE]>,
 }
+
+/// Highest power of `s` an interpolant may have (ode45's is quartic).
+const MAX_DEGREE: usize = 4;
+
+/// Most stages an adaptive pair may have (ode45 has seven).
+const MAX_STAGES: usize = 8;
 
 impl Tableau {
     /// Dormand–Prince 5(4), MATLAB's ode45: seven stages, first same as
@@ -243,47 +249,10 @@ impl Tableau {
     }
 }
 
-/// Stages whose interpolant weights are evaluated together.
-const LANES: usize = 8;
-
-/// An interpolant's coefficients laid out for evaluating every stage's
-/// weight at once: `value[g * degree + j][r]` is the coefficient of
-/// `s^(j+1)` for stage `g * LANES + r`, and `slope` holds the same for the
-/// derivative, `(j + 1)` times it (the power `s^j`). Stages past the last
-/// and powers past a row's end are zero.
-#[derive(Debug, Clone, PartialEq)]
-pub(crate) struct Lanes {
-    stages: usize,
-    degree: usize,
-    value: Vec<[f64; LANES]>,
-    slope: Vec<[f64; LANES]>,
-}
-
-impl Lanes {
-    fn new(interpolant: &[Vec<f64>]) -> Lanes {
-        let stages = interpolant.len();
-        let degree = interpolant.iter().map(Vec::len).max().unwrap_or(0);
-        let groups = stages.div_ceil(LANES);
-        let mut value = vec![[0.0; LANES]; groups * degree];
-        let mut slope = value.clone();
-        for (i, row) in interpolant.iter().enumerate() {
-            let (g, r) = (i / LANES, i % LANES);
-            for (j, &c) in row.iter().enumerate() {
-                value[g * degree + j][r] = c;
-                slope[g * degree + j][r] = (j as f64 + 1.0) * c;
-            }
-        }
-        Lanes {
-            stages,
-            degree,
-            value,
-            slope,
-        }
-    }
-}
-
 impl Adaptive {
-    /// The adaptive data, with the interpolant laid out for evaluation.
+    /// The adaptive data; at most [`MAX_STAGES`] stages and an
+    /// interpolant of degree at most [`MAX_DEGREE`] (both checked by the
+    /// tests of every constructor).
     fn new(
         error: Vec<f64>,
         exponent: f64,
@@ -291,114 +260,74 @@ impl Adaptive {
         refine: usize,
         interpolant: Vec<Vec<f64>>,
     ) -> Adaptive {
+        let padded = interpolant
+            .iter()
+            .take(MAX_STAGES)
+            .map(|row| {
+                let mut p = [0.0; MAX_DEGREE];
+                for (pj, &b) in p.iter_mut().zip(row) {
+                    *pj = b;
+                }
+                p
+            })
+            .collect();
         Adaptive {
-            lanes: Lanes::new(&interpolant),
             error,
             exponent,
             first_shrink_floor,
             refine,
             interpolant,
+            padded,
         }
     }
 
-    /// `y(t + s h)` from a step's start `y`, length `h` and stage slopes
-    /// `k` (stage-major, `k[i * n + j]`).
-    pub(crate) fn interpolate(&self, y: &[f64], k: &[f64], h: f64, s: f64, out: &mut [f64]) {
-        out.copy_from_slice(y);
-        self.interpolate_rows(k, h, &[s], out);
-    }
-
-    /// [`Self::interpolate`] at each of `s`, into the rows of `out`
-    /// (`s.len() × n`, row-major), which must already hold the step's
-    /// start `y` in every row. Each row gets the bits `interpolate` would
-    /// give it; evaluating several points together only lets their
-    /// independent arithmetic overlap.
-    pub(crate) fn interpolate_rows(&self, k: &[f64], h: f64, s: &[f64], out: &mut [f64]) {
-        // w_i(s) = Σ_j row_i[j] s^(j+1): Horner in s, then one more factor s.
-        self.accumulate(&self.lanes.value, k, s, true, h, out);
-    }
-
-    /// `y'(t + s h)` of the same interpolant.
-    pub(crate) fn derivative(&self, k: &[f64], s: f64, out: &mut [f64]) {
-        out.fill(0.0);
-        // w_i'(s) = Σ_j (j + 1) row_i[j] s^j.
-        self.accumulate(&self.lanes.slope, k, &[s], false, 1.0, out);
-    }
-
-    /// For each point `s[p]` and its row `p` of `out`: `out[c] +=
-    /// (scale w_i) k_i[c]` for the stages `i` whose weight `w_i` is not
-    /// zero, in stage order, where `w_i` is the polynomial `coef` in
-    /// `s[p]` by Horner's rule from 0 (times `s[p]` once more with
-    /// `times`). Each weight is the same sequence of operations as a
-    /// Horner loop over its own row; the loops of all stages just run
-    /// side by side.
-    #[inline(always)]
-    fn accumulate(
-        &self,
-        coef: &[[f64; LANES]],
-        k: &[f64],
-        s: &[f64],
-        times: bool,
-        scale: f64,
-        out: &mut [f64],
-    ) {
-        let n = out.len() / s.len().max(1);
-        let lanes = &self.lanes;
-        for (&x, row) in s.iter().zip(out.chunks_mut(n.max(1))) {
-            for (g, powers) in coef.chunks(lanes.degree.max(1)).enumerate() {
-                let w = horner(powers, x, times);
-                let first = g * LANES;
-                let stages = (lanes.stages - first).min(LANES);
-                let mut hw = [0.0f64; LANES];
-                for (h, &wr) in hw.iter_mut().zip(&w) {
-                    *h = scale * wr;
-                }
-                let k = &k[first * n..];
-                // Four components at a time share vector instructions.
-                let whole = n - n % 4;
-                for c in (0..whole).step_by(4) {
-                    let mut v = [0.0; 4];
-                    v.copy_from_slice(&row[c..c + 4]);
-                    for r in 0..stages {
-                        if w[r] != 0.0 {
-                            let kr = &k[r * n + c..r * n + c + 4];
-                            for (vl, &kl) in v.iter_mut().zip(kr) {
-                                *vl += hw[r] * kl;
-                            }
-                        }
-                    }
-                    row[c..c + 4].copy_from_slice(&v);
-                }
-                for c in whole..n {
-                    let mut v = row[c];
-                    for r in 0..stages {
-                        if w[r] != 0.0 {
-                            v += hw[r] * k[r * n + c];
-                        }
-                    }
-                    row[c] = v;
-                }
+    /// One step's interpolant as a polynomial in `s`, MATLAB's
+    /// `ntrp45`/`ntrp23` form `y + K (h BI) [s; s²; s³; s⁴]`:
+    /// `q[c * 4 + j]` becomes the coefficient of `s^(j+1)` in component
+    /// `c`, `Σ_i (scale bi[i][j]) k_i[c]` in stage order, from the stage
+    /// slopes `k` (stage-major, `k[i * n + c]`). With `scale = h` it gives
+    /// the values ([`Self::value`]), with `scale = 1` the slopes
+    /// ([`Self::slope`]). Formed once per step, it makes each output point
+    /// cost four multiply-adds per component, however many stages the
+    /// pair has; the fixed width of four keeps every inner loop a whole
+    /// vector operation, whatever `n` is.
+    pub(crate) fn polynomial(&self, k: &[f64], scale: f64, n: usize, q: &mut Vec<f64>) {
+        let stages = self.padded.len().min(k.len() / n.max(1));
+        let mut w = [[0.0; MAX_DEGREE]; MAX_STAGES];
+        for (wi, bi) in w.iter_mut().zip(&self.padded[..stages]) {
+            for (wij, &b) in wi.iter_mut().zip(bi) {
+                *wij = scale * b;
             }
         }
+        q.clear();
+        q.resize(MAX_DEGREE * n, 0.0);
+        for (c, qc) in q.chunks_exact_mut(MAX_DEGREE).enumerate() {
+            let mut acc = [0.0; MAX_DEGREE];
+            for (i, wi) in w[..stages].iter().enumerate() {
+                let kic = k[i * n + c];
+                for j in 0..MAX_DEGREE {
+                    acc[j] += wi[j] * kic;
+                }
+            }
+            qc.copy_from_slice(&acc);
+        }
     }
-}
 
-/// `Σ_j powers[j] x^j` for every lane by Horner's rule from 0, times `x`
-/// once more when `times`.
-#[inline(always)]
-fn horner(powers: &[[f64; LANES]], x: f64, times: bool) -> [f64; LANES] {
-    let mut w = [0.0f64; LANES];
-    for c in powers.iter().rev() {
-        for r in 0..LANES {
-            w[r] = w[r] * x + c[r];
+    /// `y(t + s h)` from the step's start `y` and its [`Self::polynomial`]
+    /// `q` (scale `h`): `y + s (q_0 + s (q_1 + s (q_2 + s q_3)))`.
+    pub(crate) fn value(&self, q: &[f64], y: &[f64], s: f64, out: &mut [f64]) {
+        for ((o, &yc), qc) in out.iter_mut().zip(y).zip(q.chunks_exact(MAX_DEGREE)) {
+            *o = yc + s * (qc[0] + s * (qc[1] + s * (qc[2] + s * qc[3])));
         }
     }
-    if times {
-        for wr in &mut w {
-            *wr *= x;
+
+    /// `y'(t + s h)` from the step's [`Self::polynomial`] `q` with scale 1:
+    /// `q_0 + s (2 q_1 + s (3 q_2 + s 4 q_3))`.
+    pub(crate) fn slope(&self, q: &[f64], s: f64, out: &mut [f64]) {
+        for (o, qc) in out.iter_mut().zip(q.chunks_exact(MAX_DEGREE)) {
+            *o = qc[0] + s * (2.0 * qc[1] + s * (3.0 * qc[2] + s * (4.0 * qc[3])));
         }
     }
-    w
 }
 
 #[cfg(test)]
@@ -423,6 +352,8 @@ mod tests {
             if let Some(ad) = t.adaptive() {
                 assert!(t.fsal());
                 assert!(ad.error.iter().sum::<f64>().abs() < 1e-14);
+                assert!(ad.interpolant.len() <= super::MAX_STAGES);
+                assert!(ad.interpolant.iter().all(|r| r.len() <= super::MAX_DEGREE));
                 for (bi, row) in ad.interpolant.iter().zip(t.b()) {
                     assert!((bi.iter().sum::<f64>() - row).abs() < 1e-14);
                 }
