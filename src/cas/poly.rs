@@ -290,7 +290,17 @@ impl RatPoly {
     /// The rational roots (each once), by the rational root theorem:
     /// p divides the constant term and q the leading coefficient of the
     /// primitive integer polynomial. Bounded: coefficients whose divisors
-    /// would take too long to list give no roots.
+    /// would take too long to list give no roots, and the search stops
+    /// (with the roots found so far) after [`MAX_ROOT_CANDIDATES`]
+    /// candidates or when the budget is spent, which the caller sees as
+    /// [`crate::budget::expired`]. Fewer roots leave a factor unsplit,
+    /// never a wrong one.
+    ///
+    /// Each candidate costs one pass of integer Horner's rule on
+    /// `q^n P(p/q)`, after two divisibility filters that reject most of
+    /// them for free: `p - q` must divide `P(1)` and `p + q` must divide
+    /// `P(-1)` (both follow from `P(x) = (q x - p) S(x)` with `S` integer,
+    /// Gauss's lemma).
     pub fn rational_roots(&self) -> Vec<BigRational> {
         let mut roots = Vec::new();
         let (_, mut prim) = self.primitive();
@@ -310,17 +320,33 @@ impl RatPoly {
         let (Some(ps), Some(qs)) = (divisors(c0), divisors(cn)) else {
             return roots;
         };
-        let p = RatPoly::new(
-            prim.iter()
-                .map(|c| BigRational::from_integer(c.clone()))
-                .collect(),
-        );
+        let at_one: BigInt = prim.iter().sum();
+        let at_minus_one: BigInt = prim
+            .iter()
+            .enumerate()
+            .map(|(k, c)| if k % 2 == 0 { c.clone() } else { -c })
+            .sum();
+        let divides = |d: &BigInt, n: &BigInt| !d.is_zero() && (n % d).is_zero();
+        let mut tried = 0u32;
         for q in &qs {
             for a in &ps {
-                for s in [1i64, -1] {
-                    let r = BigRational::new(a * BigInt::from(s), q.clone());
-                    if !roots.contains(&r) && p.eval(&r).is_zero() {
-                        roots.push(r);
+                if !a.gcd(q).is_one() {
+                    continue;
+                }
+                for p in [a.clone(), -a] {
+                    tried += 1;
+                    if tried > MAX_ROOT_CANDIDATES
+                        || (tried.is_multiple_of(64) && crate::budget::expired())
+                    {
+                        roots.sort();
+                        return roots;
+                    }
+                    // At x = ±1 itself P vanishes exactly when the filter's
+                    // divisor p ∓ q is zero; skip the filter then.
+                    let pass = (p == *q || divides(&(&p - q), &at_one))
+                        && (p == -q || divides(&(&p + q), &at_minus_one));
+                    if pass && vanishes_at(&prim, &p, q) {
+                        roots.push(BigRational::new(p, q.clone()));
                     }
                 }
             }
@@ -328,6 +354,23 @@ impl RatPoly {
         roots.sort();
         roots
     }
+}
+
+/// Candidates `p/q` [`RatPoly::rational_roots`] tries at most.
+const MAX_ROOT_CANDIDATES: u32 = 1 << 20;
+
+/// Whether the integer polynomial `c` (constant term first) vanishes at
+/// `p/q`: `Σ c_k p^k q^(n-k) = 0`, by Horner's rule in integers.
+fn vanishes_at(c: &[BigInt], p: &BigInt, q: &BigInt) -> bool {
+    let mut acc = BigInt::zero();
+    let mut q_power = BigInt::one();
+    // acc_k = Σ_{j ≥ k} c_j p^(j-k) q^(n-j), built from the top: each step
+    // multiplies by p and adds the next coefficient times q^(n-k).
+    for ck in c.iter().rev() {
+        acc = acc * p + ck * &q_power;
+        q_power *= q;
+    }
+    acc.is_zero()
 }
 
 /// The positive divisors of `n` (`None` when `|n|` is beyond 10^12).
@@ -361,5 +404,62 @@ impl RatPoly {
             .map(|r| Expr::num(Number::Rational(r.clone())))
             .collect();
         from_coefficients(&c, x)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn poly(ints: &[i64]) -> RatPoly {
+        RatPoly::new(
+            ints.iter()
+                .map(|&c| BigRational::from_integer(BigInt::from(c)))
+                .collect(),
+        )
+    }
+
+    fn rat(p: i64, q: i64) -> BigRational {
+        BigRational::new(BigInt::from(p), BigInt::from(q))
+    }
+
+    /// Products of known linear factors `q x - p` (and factors with no
+    /// rational root) have exactly those roots, each once.
+    #[test]
+    fn rational_roots_are_the_linear_factors_roots() {
+        // (roots p/q as (p, q), other factors' coefficients)
+        type Case<'a> = (&'a [(i64, i64)], &'a [&'a [i64]]);
+        let cases: &[Case] = &[
+            (&[(3, 2), (-5, 1), (-1, 3)], &[]),
+            (&[(1, 1), (-1, 1), (1, 1)], &[&[1, 0, 1]]),
+            (&[(7, 6), (0, 1), (-12, 35)], &[&[-2, 0, 1], &[1, 1, 1]]),
+            (&[(2, 9), (2, 9), (-9, 2)], &[&[-3, 0, 0, 1]]),
+            (&[], &[&[1, 0, 1], &[-2, 0, 1]]),
+        ];
+        for (linear, others) in cases {
+            let mut p = poly(&[1]);
+            for &(num, den) in linear.iter() {
+                p = p.mul(&poly(&[-num, den]));
+            }
+            for &o in others.iter() {
+                p = p.mul(&poly(o));
+            }
+            let mut want: Vec<BigRational> = linear.iter().map(|&(a, b)| rat(a, b)).collect();
+            want.sort();
+            want.dedup();
+            assert_eq!(p.rational_roots(), want, "{linear:?} {others:?}");
+        }
+    }
+
+    /// `x^773 + 7`-like polynomials with many divisors in both end
+    /// coefficients: every candidate is rejected cheaply, none is a root.
+    #[test]
+    fn a_high_degree_polynomial_without_rational_roots_has_none() {
+        let mut c = vec![BigInt::zero(); 774];
+        c[0] = BigInt::from(720_720);
+        c[773] = BigInt::from(55_440);
+        c[1] = BigInt::from(-1);
+        let p = RatPoly::new(c.into_iter().map(BigRational::from_integer).collect());
+        assert!(p.rational_roots().is_empty());
     }
 }
