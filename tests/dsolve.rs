@@ -195,6 +195,16 @@ fn symbolic_parameters() {
         lines[2].ends_with("if c^2 - 4*k*m > 0") && !lines[2].contains("cos("),
         "{out}"
     );
+    // The same equation times -1 has the same solutions, in the same words
+    // (the roots' imaginary part without a leading minus: no `± -sqrt`,
+    // no `- C2*sin`).
+    assert_eq!(solve(&["-m*D2x - c*Dx - k*x = 0"]), out);
+    let steps =
+        dsolve_command(&["-m*D2x - c*Dx - k*x = 0".to_string()], None, false, true).expect("steps");
+    assert!(
+        steps.contains("roots: -c/(2*m) ± sqrt(-c^2 + 4*k*m)*i/(2*m)"),
+        "{steps}"
+    );
     let args: Vec<String> = vec!["m*D2x + c*Dx + k*x = 0".into()];
     let json = dsolve_command(&args, None, true, false).expect("cases");
     assert!(

@@ -140,7 +140,7 @@ fn symbolic_quadratic(
         if let Some(q) = cas::solve::polynomial_sqrt(&cas::normal(&disc.negate())) {
             return Ok(vec![CharRoot {
                 re,
-                im: over_two_a(&q),
+                im: without_minus(over_two_a(&q)),
                 multiplicity: 1,
                 exact: true,
             }]);
@@ -154,7 +154,9 @@ fn symbolic_quadratic(
             exact: true,
         }],
         Sign::Positive => {
-            let s = root(&disc);
+            // Read without a minus, so that the roots come in the same
+            // order whichever sign the equation was written with.
+            let s = without_minus(root(&disc));
             vec![
                 CharRoot {
                     re: cas::simplify(&re.minus(&s), a),
@@ -172,12 +174,25 @@ fn symbolic_quadratic(
         }
         Sign::Negative => vec![CharRoot {
             re,
-            im: root(&cas::normal(&disc.negate())),
+            im: without_minus(root(&cas::normal(&disc.negate()))),
             multiplicity: 1,
             exact: true,
         }],
         _ => return Err(OdeError::UndecidedSign { expr: disc }),
     })
+}
+
+/// The imaginary part of a conjugate pair `re ± im i` (or the `s` of a
+/// real pair `re ± s`) read without a leading minus: `-sqrt(4 k m - c^2)/(2 m)` (the formula's `2 a2` for an
+/// equation written with `-m`) names the same pair as its negation, whose
+/// basis `cos(im t), sin(im t)` reads as the textbook's, without a
+/// `- C2*sin(...)`.
+fn without_minus(im: Expr) -> Expr {
+    if im.leads_negative() {
+        im.negate()
+    } else {
+        im
+    }
 }
 
 /// The real basis of the homogeneous solutions, in the order the constants
