@@ -345,6 +345,48 @@ fn the_classification_does_not_depend_on_the_equations_sign() {
     assert!(json.contains("\"omega_d\":\"2\""), "{json}");
 }
 
+/// Regimes of equations whose coefficients are sums of surds, decided by
+/// hand: a1/a2 < 0 is negative damping; otherwise the sign of
+/// a1² − 4·a0·a2 (values to four places).
+#[test]
+fn regimes_with_surd_coefficients_are_decided() {
+    let cases = [
+        // a1 = 1 − √2 ≈ −0.414 < 0.
+        (
+            "D2x + (1-sqrt(2))*Dx + x = 0",
+            "negatively damped (unstable)",
+        ),
+        (
+            "D2x - 2*sqrt(3)*Dx + 16*x = 0",
+            "negatively damped (unstable)",
+        ),
+        // a2 = 3 − √5 ≈ 0.764 > 0, a1 < 0.
+        (
+            "(3-sqrt(5))*D2x + (1-sqrt(2))*Dx + x = 0",
+            "negatively damped (unstable)",
+        ),
+        // a2 = √5 − 3 < 0 and a1 < 0: a1/a2 > 0; a0/a2 = −1/(√5 − 3) > 0;
+        // a1² − 4·a0·a2 = 0.1716 − 4·(−1)·(−0.7639) = −2.884 < 0.
+        ("(sqrt(5)-3)*D2x + (1-sqrt(2))*Dx - x = 0", "underdamped"),
+        // (√2 − 1)/(√3 − 2) ≈ −1.546 < 0.
+        (
+            "D2x + (sqrt(2)-1)/(sqrt(3)-2)*Dx + x = 0",
+            "negatively damped (unstable)",
+        ),
+        // a1 = 2 + √3 ≈ 3.732: 13.93 − 4·3 = 1.928 > 0.
+        ("D2x + (2+sqrt(3))*Dx + 3*x = 0", "overdamped"),
+        // a1 = √2 + √3 ≈ 3.146: 9.899 − 4·2.5 = −0.101 < 0.
+        ("D2x + (sqrt(2)+sqrt(3))*Dx + 5/2*x = 0", "underdamped"),
+    ];
+    for (equation, regime) in cases {
+        let json = classification(&[equation]);
+        assert!(
+            json.contains(&format!("\"regime\":\"{regime}\"")),
+            "{equation}: {json}"
+        );
+    }
+}
+
 /// ζ and ωd by the textbook formulas, simplified, against what the
 /// classification gives (it takes square roots of ζ² and ωd² when those
 /// are rationals), on every combination of the seeds' kinds of

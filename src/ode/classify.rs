@@ -109,9 +109,18 @@ pub fn classify(ode: &LinearOde, a: &Assumptions) -> Option<Classification> {
             }
         }
     };
-    let disc = cas::normal(&a1.times(a1).minus(&Expr::int(4).times(a0).times(a2)));
+    // Normalised for display and for the sign of symbolic coefficients; a
+    // number (or, for the damping, any constant such as 2*sqrt(3)) is
+    // already what `normal` would give the sign test.
+    let normal_unless = |e: Expr, done: bool| if done { e } else { cas::normal(&e) };
+    let disc = a1.times(a1).minus(&Expr::int(4).times(a0).times(a2));
+    let disc = normal_unless(disc.clone(), disc.as_number().is_some());
     let stiffness = sign(&ratio, a);
-    let damping = sign(&cas::normal(&a1.divide(a2)), a);
+    let damping_ratio = a1.divide(a2);
+    let damping = sign(
+        &normal_unless(damping_ratio.clone(), damping_ratio.is_constant()),
+        a,
+    );
     let d = cas::to_matlab(&disc);
     let (regime, reason) = if stiffness == Sign::Negative {
         (
