@@ -144,6 +144,9 @@ impl Number {
                 if a.is_integer() && b.is_integer() {
                     return Number::Rational(BigRational::from_integer(a.numer() + b.numer()));
                 }
+                if out_of_time(a, b) {
+                    return Number::float(f64::NAN);
+                }
                 Number::Rational(a + b)
             }
             _ => Number::float(self.to_f64() + other.to_f64()),
@@ -159,6 +162,9 @@ impl Number {
                 }
                 if a.is_integer() && b.is_integer() {
                     return Number::Rational(BigRational::from_integer(a.numer() * b.numer()));
+                }
+                if out_of_time(a, b) {
+                    return Number::float(f64::NAN);
                 }
                 Number::Rational(a * b)
             }
@@ -306,6 +312,22 @@ impl Number {
 
 /// A reduced rational's parts as machine integers, when both fit in an
 /// `i64` (so that a sum or product of two such parts fits in an `i128`).
+/// Bits past which one exact sum or product of fractions (a gcd of numbers
+/// this long) is worth a look at the clock first.
+const BIG_FRACTION_BITS: u64 = 4096;
+
+/// Whether the fractions `a` and `b` are both long and the budget is
+/// already spent: their exact sum or product is then not worth computing.
+/// A spent budget is sticky and its holder discards what was computed, so
+/// the NaN standing in for the result is never read as an answer; it only
+/// ends a chain of products of huge fractions (the grade fuzzer's
+/// `tower-of-rational-powers`: seconds under ASAN after the 200 ms clock)
+/// at the first one after the deadline.
+fn out_of_time(a: &BigRational, b: &BigRational) -> bool {
+    let bits = |r: &BigRational| r.numer().bits() + r.denom().bits();
+    bits(a) > BIG_FRACTION_BITS && bits(b) > BIG_FRACTION_BITS && crate::budget::expired()
+}
+
 fn small(r: &BigRational) -> Option<(i128, i128)> {
     Some((
         i128::from(r.numer().to_i64()?),
@@ -407,6 +429,36 @@ mod tests {
     use super::*;
     use std::collections::hash_map::DefaultHasher;
     use std::hash::{Hash, Hasher};
+
+    /// (3^k + 1)/2^k: a fraction of about 2.6 k bits with no common factor.
+    fn long_fraction(k: u32) -> Number {
+        let num = num_traits::pow(BigInt::from(3), k as usize) + 1;
+        let den = num_traits::pow(BigInt::from(2), k as usize);
+        Number::Rational(BigRational::new(num, den))
+    }
+
+    /// Once the budget is spent, sums and products of two long fractions
+    /// are not computed (NaN stands in, and the spent budget discards it);
+    /// short ones, and any with time left, stay exact.
+    #[test]
+    fn long_fractions_are_not_combined_after_the_deadline() {
+        use crate::budget::{within, Limits};
+        use std::time::Duration;
+        let (a, b) = (long_fraction(2000), long_fraction(2001));
+        let exact = a.mul(&b);
+        assert!(exact.is_exact());
+        let ((late_product, late_sum, small), hit) =
+            within(Limits::GRADING.with_wall(Duration::ZERO), || {
+                std::thread::sleep(Duration::from_millis(2));
+                (a.mul(&b), a.add(&b), Number::frac(1, 3).mul(&a))
+            });
+        assert!(hit.is_some());
+        assert!(late_product.to_f64().is_nan() && late_sum.to_f64().is_nan());
+        assert!(small.is_exact());
+        let ((on_time, _), hit) = within(Limits::GRADING, || (a.mul(&b), ()));
+        assert!(hit.is_none());
+        assert_eq!(on_time, exact);
+    }
 
     fn hash_of(n: &Number) -> u64 {
         let mut h = DefaultHasher::new();
