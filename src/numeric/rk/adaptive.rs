@@ -41,10 +41,10 @@
 //! `ntrp45` form) and its values at the Refine points, and the appends
 //! to the output — no allocation (the output vectors grow geometrically,
 //! starting from room for 256 steps or the steps MaxStep allows) and no
-//! temporary vector. Every sum
-//! is formed in the same order as a plain loop over the stages would form
-//! it, so these are the bits of the straightforward code; the one `powf`
-//! per step stays, since no cheaper formula has its exact results.
+//! temporary vector. Every sum is formed in the same order as a plain
+//! loop over the stages would form it, so these are the bits of the
+//! straightforward code; the one `powf` per step stays, since no cheaper
+//! formula has its exact results.
 //!
 //! One deliberate difference: MATLAB accepts a step whose error estimate
 //! is NaN (its test is `err > rtol`); here it counts as a failure, so a
