@@ -51,6 +51,7 @@
 //! step into a region where `f` is not finite shrinks, and ends in
 //! [`Error::NonFinite`] if even `hmin` does not help.
 
+use std::cell::{Cell, RefCell};
 use std::sync::Arc;
 
 use super::eps_of;
@@ -167,8 +168,9 @@ pub fn solve<R: Rhs>(
     };
 
     let mut stiffness = StiffnessTest::new(method, n);
-    // The step's interpolant for event location.
-    let mut event_q = Vec::new();
+    // The step's interpolant for event location, formed only for a step
+    // in which an event function changes sign (the room is reused).
+    let event_q = RefCell::new(Vec::new());
     let mut t = t0;
     let mut y = y0.to_vec();
     let mut ynew = vec![0.0; n];
@@ -230,9 +232,13 @@ pub fn solve<R: Rhs>(
 
         let mut stop = None;
         if let Some(ev) = events.as_mut() {
-            ad.polynomial(&work.k, h, n, &mut event_q);
-            let (q, y_start) = (&event_q, &y);
-            let dense = |x: f64, out: &mut [f64]| ad.value(q, y_start, (x - t) / h, out);
+            let (k, y_start, formed) = (&work.k, &y, Cell::new(false));
+            let dense = |x: f64, out: &mut [f64]| {
+                if !formed.replace(true) {
+                    ad.polynomial(k, h, n, &mut event_q.borrow_mut());
+                }
+                ad.value(&event_q.borrow(), y_start, (x - t) / h, out);
+            };
             let view = StepView {
                 t,
                 y: &y,
