@@ -7,6 +7,7 @@
 //! `1/2500`). It must not know about expressions.
 
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
@@ -147,7 +148,7 @@ impl Number {
                 if out_of_time(a, b) {
                     return Number::float(f64::NAN);
                 }
-                Number::Rational(a + b)
+                Number::Rational(add_reduced(a, b))
             }
             _ => Number::float(self.to_f64() + other.to_f64()),
         }
@@ -166,7 +167,7 @@ impl Number {
                 if out_of_time(a, b) {
                     return Number::float(f64::NAN);
                 }
-                Number::Rational(a * b)
+                Number::Rational(mul_reduced(a, b))
             }
             _ => Number::float(self.to_f64() * other.to_f64()),
         }
@@ -310,13 +311,39 @@ impl Number {
     }
 }
 
-/// A reduced rational's parts as machine integers, when both fit in an
-/// `i64` (so that a sum or product of two such parts fits in an `i128`).
 /// Bits past which one exact sum or product of fractions (a gcd of numbers
 /// this long) is worth a look at the clock first.
 const BIG_FRACTION_BITS: u64 = 4096;
 
-/// Whether the fractions `a` and `b` are both long and the budget is
+/// `a * b` for reduced fractions by cross-cancellation (Knuth, *TAOCP*
+/// vol. 2, §4.5.1): with `g1 = gcd(a.n, b.d)` and `g2 = gcd(b.n, a.d)`,
+/// `(a.n/g1 · b.n/g2) / (a.d/g2 · b.d/g1)` is already reduced. The gcds
+/// are of the operands, not of their product: `num_rational`'s `*`
+/// reduces the product again, and for a 250 000-bit fraction times a
+/// small one that second gcd took seconds under ASAN (the grade fuzzer's
+/// `twin-towers-of-rational-powers`).
+fn mul_reduced(a: &BigRational, b: &BigRational) -> BigRational {
+    let g1 = a.numer().gcd(b.denom());
+    let g2 = b.numer().gcd(a.denom());
+    let n = (a.numer() / &g1) * (b.numer() / &g2);
+    let d = (a.denom() / &g2) * (b.denom() / &g1);
+    BigRational::new_raw(n, d)
+}
+
+/// `a + b` for reduced fractions (Henrici's algorithm, Knuth §4.5.1):
+/// with `g = gcd(a.d, b.d)` and `t = a.n·(b.d/g) + b.n·(a.d/g)`, the sum
+/// is `(t/g2) / ((a.d/g)·(b.d/g2))` for `g2 = gcd(t, g)`, reduced.
+fn add_reduced(a: &BigRational, b: &BigRational) -> BigRational {
+    let g = a.denom().gcd(b.denom());
+    let t = a.numer() * (b.denom() / &g) + b.numer() * (a.denom() / &g);
+    if t.is_zero() {
+        return BigRational::zero();
+    }
+    let g2 = t.gcd(&g);
+    BigRational::new_raw(&t / &g2, (a.denom() / &g) * (b.denom() / &g2))
+}
+
+/// Whether one of the fractions `a` and `b` is long and the budget is
 /// already spent: their exact sum or product is then not worth computing.
 /// A spent budget is sticky and its holder discards what was computed, so
 /// the NaN standing in for the result is never read as an answer; it only
@@ -325,9 +352,11 @@ const BIG_FRACTION_BITS: u64 = 4096;
 /// at the first one after the deadline.
 fn out_of_time(a: &BigRational, b: &BigRational) -> bool {
     let bits = |r: &BigRational| r.numer().bits() + r.denom().bits();
-    bits(a) > BIG_FRACTION_BITS && bits(b) > BIG_FRACTION_BITS && crate::budget::expired()
+    bits(a).max(bits(b)) > BIG_FRACTION_BITS && crate::budget::expired()
 }
 
+/// A reduced rational's parts as machine integers, when both fit in an
+/// `i64` (so that a sum or product of two such parts fits in an `i128`).
 fn small(r: &BigRational) -> Option<(i128, i128)> {
     Some((
         i128::from(r.numer().to_i64()?),
@@ -437,7 +466,50 @@ mod tests {
         Number::Rational(BigRational::new(num, den))
     }
 
-    /// Once the budget is spent, sums and products of two long fractions
+    #[test]
+    fn sums_and_products_of_fractions_are_num_rationals_reduced() {
+        // The cross-cancelled forms against `num_rational`'s own
+        // operators, which reduce by one gcd of the whole result.
+        let parts = [
+            0i64,
+            1,
+            -1,
+            2,
+            3,
+            -6,
+            12,
+            35,
+            1 << 40,
+            -(1 << 41) * 3,
+            999_983,
+            2 * 999_983,
+        ];
+        let mut pool = Vec::new();
+        for &n in &parts {
+            for &d in &parts {
+                if d != 0 {
+                    let big = BigInt::from(3).pow(70) * BigInt::from(n);
+                    pool.push(BigRational::new(BigInt::from(n), BigInt::from(d)));
+                    pool.push(BigRational::new(
+                        big,
+                        BigInt::from(d) * BigInt::from(2).pow(65),
+                    ));
+                }
+            }
+        }
+        for a in &pool {
+            for b in &pool {
+                let (p, s) = (mul_reduced(a, b), add_reduced(a, b));
+                assert_eq!(p, a * b, "{a} * {b}");
+                assert_eq!(s, a + b, "{a} + {b}");
+                // Reduced, as `Hash` needs: the parts themselves agree.
+                assert_eq!((p.numer(), p.denom()), ((a * b).numer(), (a * b).denom()));
+                assert_eq!((s.numer(), s.denom()), ((a + b).numer(), (a + b).denom()));
+            }
+        }
+    }
+
+    /// Once the budget is spent, sums and products with a long fraction
     /// are not computed (NaN stands in, and the spent budget discards it);
     /// short ones, and any with time left, stay exact.
     #[test]
@@ -447,14 +519,20 @@ mod tests {
         let (a, b) = (long_fraction(2000), long_fraction(2001));
         let exact = a.mul(&b);
         assert!(exact.is_exact());
-        let ((late_product, late_sum, small), hit) =
+        let ((late_product, small), hit) =
             within(Limits::GRADING.with_wall(Duration::ZERO), || {
                 std::thread::sleep(Duration::from_millis(2));
-                (a.mul(&b), a.add(&b), Number::frac(1, 3).mul(&a))
+                let short = long_fraction(100);
+                (
+                    (a.mul(&b), a.add(&b), Number::frac(1, 3).mul(&a)),
+                    Number::frac(1, 3).mul(&short),
+                )
             });
         assert!(hit.is_some());
+        let (late_product, late_sum, late_small) = late_product;
         assert!(late_product.to_f64().is_nan() && late_sum.to_f64().is_nan());
-        assert!(small.is_exact());
+        assert!(late_small.to_f64().is_nan(), "one long operand is enough");
+        assert!(small.is_exact(), "short operands are exact either way");
         let ((on_time, _), hit) = within(Limits::GRADING, || (a.mul(&b), ()));
         assert!(hit.is_none());
         assert_eq!(on_time, exact);
