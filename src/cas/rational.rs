@@ -10,81 +10,257 @@ use super::expand::expand;
 use super::expr::{Expr, Node};
 use super::number::Number;
 use super::poly::{coefficients, RatPoly};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Signed, Zero};
 
 /// `(N, D)` with `e = N/D` and `D` free of negative powers.
 pub fn numer_denom(e: &Expr) -> (Expr, Expr) {
+    let (n, d) = split(e);
+    (n, d.to_expr())
+}
+
+/// A denominator held apart until the end: a positive integer times
+/// powers of bases, a sum base made primitive (integer coprime
+/// coefficients, leading positive). Built as an `Expr` on the way, a
+/// number times one sum would be distributed over it (`2*(x + y)` is
+/// `2*x + 2*y`), and the quotient of a common multiple by that
+/// denominator would no longer cancel.
+#[derive(Debug, Clone)]
+struct Denominator {
+    number: BigInt,
+    powers: Vec<(Expr, Number)>,
+}
+
+impl Denominator {
+    fn one() -> Denominator {
+        Denominator {
+            number: BigInt::from(1),
+            powers: Vec::new(),
+        }
+    }
+
+    fn is_one(&self) -> bool {
+        self.powers.is_empty() && self.number == BigInt::from(1)
+    }
+
+    /// Multiply in `base^exponent`.
+    fn push(&mut self, base: Expr, exponent: Number) {
+        match self.powers.iter_mut().find(|(b, _)| *b == base) {
+            Some(slot) => slot.1 = slot.1.add(&exponent),
+            None => self.powers.push((base, exponent)),
+        }
+    }
+
+    /// `self^k` for a positive integer `k`.
+    fn power(mut self, k: &Number) -> Denominator {
+        let j = k.as_i64().map_or(1, |j| j.max(1)) as u32;
+        self.number = self.number.pow(j);
+        for (_, e) in self.powers.iter_mut() {
+            *e = e.mul(k);
+        }
+        self
+    }
+
+    fn times(mut self, other: Denominator) -> Denominator {
+        self.number *= other.number;
+        for (b, k) in other.powers {
+            self.push(b, k);
+        }
+        self
+    }
+
+    /// `self / d` for a `d` that divides `self` (each exponent of `d` at
+    /// most `self`'s, its number a divisor).
+    fn over(&self, d: &Denominator) -> Expr {
+        let mut factors = vec![Expr::num(Number::Rational(
+            (&self.number / &d.number).into(),
+        ))];
+        for (b, k) in &self.powers {
+            let k = match d.powers.iter().find(|(x, _)| x == b) {
+                Some((_, j)) => k.add(&j.neg()),
+                None => k.clone(),
+            };
+            factors.push(Expr::pow(b.clone(), Expr::num(k)));
+        }
+        Expr::mul(factors)
+    }
+
+    fn to_expr(&self) -> Expr {
+        let mut factors: Vec<Expr> = self
+            .powers
+            .iter()
+            .map(|(b, k)| Expr::pow(b.clone(), Expr::num(k.clone())))
+            .collect();
+        factors.push(Expr::num(Number::Rational(self.number.clone().into())));
+        Expr::mul(factors)
+    }
+}
+
+/// `e = N / D`, with `D` held apart.
+fn split(e: &Expr) -> (Expr, Denominator) {
     match e.node() {
         Node::Num(n) => match n.as_rational() {
             Some(r) => (
                 Expr::num(Number::Rational(r.numer().clone().into())),
-                Expr::num(Number::Rational(r.denom().clone().into())),
+                Denominator {
+                    number: r.denom().clone(),
+                    powers: Vec::new(),
+                },
             ),
-            None => (e.clone(), Expr::int(1)),
+            None => (e.clone(), Denominator::one()),
         },
         Node::Pow(b, p) => match p.as_number() {
-            Some(n) if n.is_negative() => (Expr::int(1), Expr::pow(b.clone(), Expr::num(n.neg()))),
-            _ => (e.clone(), Expr::int(1)),
+            Some(k) if k.is_negative() => reciprocal_power(b, k.neg()),
+            // (N/D)^k = N^k / D^k.
+            Some(k) if k.as_i64().is_some_and(|j| j > 0) => {
+                let (nb, db) = split(b);
+                if db.is_one() {
+                    return (e.clone(), db);
+                }
+                (Expr::pow(nb, p.clone()), db.power(k))
+            }
+            _ => (e.clone(), Denominator::one()),
         },
         Node::Mul(factors) => {
-            let (mut n, mut d) = (Vec::new(), Vec::new());
+            let mut n = Vec::with_capacity(factors.len());
+            let mut d = Denominator::one();
             for f in factors {
-                let (a, b) = numer_denom(f);
+                let (a, b) = split(f);
                 n.push(a);
-                d.push(b);
+                d = d.times(b);
             }
-            (Expr::mul(n), Expr::mul(d))
+            (Expr::mul(n), d)
         }
         Node::Add(terms) => {
-            let parts: Vec<(Expr, Expr)> = terms.iter().map(numer_denom).collect();
-            if parts.iter().all(|(_, d)| d.is_int(1)) {
-                return (e.clone(), Expr::int(1));
+            let parts: Vec<(Expr, Denominator)> = terms.iter().map(split).collect();
+            if parts.iter().all(|(_, d)| d.is_one()) {
+                return (e.clone(), Denominator::one());
             }
             let denom = common_multiple(parts.iter().map(|(_, d)| d));
-            let numer = Expr::add(
-                parts
-                    .iter()
-                    .map(|(n, d)| n.times(&denom.divide(d)))
-                    .collect(),
-            );
+            let numer = Expr::add(parts.iter().map(|(n, d)| n.times(&denom.over(d))).collect());
             (numer, denom)
         }
-        _ => (e.clone(), Expr::int(1)),
+        _ => (e.clone(), Denominator::one()),
     }
+}
+
+/// `1 / b^k`. For an integer `k`, `b` is first made one fraction
+/// `N/D` (so `1/(1/x + 1)` is `x/(x + 1)`), and `N^k` goes to the
+/// denominator factor by factor (`denominator_of`).
+fn reciprocal_power(b: &Expr, k: Number) -> (Expr, Denominator) {
+    let opaque = |b: &Expr, k: Number| {
+        let mut d = Denominator::one();
+        d.push(b.clone(), k);
+        (Expr::int(1), d)
+    };
+    let Some(j) = k.as_i64().filter(|j| *j > 0) else {
+        return opaque(b, k);
+    };
+    let (nb, db) = split(b);
+    if nb.is_zero() {
+        return opaque(b, k);
+    }
+    let (multiplier, d) = denominator_of(&nb, j);
+    let top = Expr::pow(db.to_expr(), Expr::int(j));
+    (top.times(&multiplier), d)
+}
+
+/// `e^j` (`e` free of negative powers) as a denominator, with the number
+/// that must multiply the numerator: a sum raised to an integer power is
+/// made primitive (`1/(2*x + 2*y)` is `(1/2) / (x + y)`), its content
+/// going to the number and the numerator.
+fn denominator_of(e: &Expr, j: i64) -> (Expr, Denominator) {
+    let mut d = Denominator::one();
+    let mut multiplier = BigRational::one();
+    let mut rest = Vec::new();
+    let factors = match e.node() {
+        Node::Mul(f) => f.clone(),
+        _ => vec![e.clone()],
+    };
+    for f in factors {
+        if let Some(r) = f.as_number().and_then(Number::as_rational) {
+            multiplier *= num_traits::pow::Pow::pow(r, j as u64);
+            continue;
+        }
+        let (base, exponent) = f.split_power();
+        let Some(power) = exponent
+            .as_number()
+            .map(|p| p.mul(&Number::int(j)))
+            .filter(|p| p.is_exact())
+        else {
+            d.push(f.clone(), Number::int(j));
+            continue;
+        };
+        let content = match (base.node(), power.as_i64()) {
+            (Node::Add(terms), Some(m)) if m > 0 => sum_content(terms).map(|c| (c, m)),
+            _ => None,
+        };
+        match content {
+            Some((c, m)) if !c.is_one() => {
+                let primitive = Expr::mul(vec![Expr::num(Number::Rational(c.recip())), base]);
+                d.push(primitive, power);
+                multiplier *= num_traits::pow::Pow::pow(&c, m as u64);
+            }
+            _ if f.as_number().is_some() => rest.push(f.clone()),
+            _ => d.push(base, power),
+        }
+    }
+    // 1/(p/q) = (sign(p)·q) / |p|.
+    d.number *= multiplier.numer().abs();
+    let sign = if multiplier.is_negative() { -1 } else { 1 };
+    let top = Expr::num(Number::Rational(
+        (BigInt::from(sign) * multiplier.denom()).into(),
+    ));
+    // An inexact number stays a reciprocal in the numerator.
+    let top = rest
+        .into_iter()
+        .fold(top, |acc, f| acc.times(&Expr::pow(f, Expr::int(-j))));
+    (top, d)
+}
+
+/// The content `c` of a sum with exact rational coefficients, so that the
+/// sum is `c` times a primitive one (integer coprime coefficients, the
+/// lead term's positive); `None` when a coefficient is not exact.
+fn sum_content(terms: &[Expr]) -> Option<BigRational> {
+    let mut numer = BigInt::from(0);
+    let mut denom = BigInt::from(1);
+    for t in terms {
+        let (c, _) = t.split_coefficient();
+        let r = c.as_rational()?;
+        numer = numer.gcd(r.numer());
+        denom = denom.lcm(r.denom());
+    }
+    if numer.is_zero() {
+        return None;
+    }
+    let sign = if Expr::add(terms.to_vec()).leads_negative() {
+        -1
+    } else {
+        1
+    };
+    Some(BigRational::new(BigInt::from(sign) * numer, denom))
 }
 
 /// A common multiple of denominators: each base with its largest
 /// exponent, the least common multiple of the numbers.
-fn common_multiple<'a>(ds: impl Iterator<Item = &'a Expr>) -> Expr {
-    let mut bases: Vec<(Expr, Expr)> = Vec::new();
-    let mut number = num_bigint::BigInt::from(1);
+fn common_multiple<'a>(ds: impl Iterator<Item = &'a Denominator>) -> Denominator {
+    let mut out = Denominator::one();
     for d in ds {
-        let factors = match d.node() {
-            Node::Mul(f) => f.clone(),
-            _ => vec![d.clone()],
-        };
-        for f in factors {
-            if let Some(r) = f.as_number().and_then(Number::as_rational) {
-                number = num_integer::Integer::lcm(&number, r.numer());
-                continue;
-            }
-            let (b, p) = f.split_power();
-            match bases.iter_mut().find(|(x, _)| *x == b) {
+        out.number = out.number.lcm(&d.number);
+        for (b, k) in &d.powers {
+            match out.powers.iter_mut().find(|(x, _)| x == b) {
                 Some(slot) => {
-                    let bigger = match (slot.1.as_number(), p.as_number()) {
-                        (Some(a), Some(c)) => c.to_f64() > a.to_f64(),
-                        _ => false,
-                    };
-                    if bigger {
-                        slot.1 = p;
+                    if k.to_f64() > slot.1.to_f64() {
+                        slot.1 = k.clone();
                     }
                 }
-                None => bases.push((b, p)),
+                None => out.powers.push((b.clone(), k.clone())),
             }
         }
     }
-    let mut out: Vec<Expr> = bases.into_iter().map(|(b, p)| Expr::pow(b, p)).collect();
-    out.push(Expr::num(Number::Rational(number.into())));
-    Expr::mul(out)
+    out
 }
 
 /// `e` as one fraction with common polynomial factors cancelled; `None`
@@ -194,4 +370,77 @@ pub fn divide_exact(n: &Expr, f: &Expr, s: &str) -> Option<Expr> {
         return None;
     }
     Some(super::poly::from_coefficients(&q, &Expr::sym(s)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Expr {
+        let ast = crate::syntax::parse_expression_at(text, 0).expect("parses");
+        crate::cas::lower(&ast).expect("lowers")
+    }
+
+    #[test]
+    fn denominators_that_differ_by_a_number_or_a_fraction_bar_cancel() {
+        // Each is zero by hand: 2x + 2y = 2(x + y); -2x + 4y = -2(x - 2y);
+        // 1/(1/x + 1) = x/(x + 1); (x/(y+1))^2 (y+1)^2 = x^2; and the last
+        // is g/2 times b2^2 (b1^2 + b2^2)/(b3^2 (b1^2 + b2^2)) - b2^2/b3^2
+        // + (b1^2 + b2^2)/(b1^2 + b2^2) - 1 (a pivot of the Lorentz-force
+        // system, which had been taken for non-zero).
+        let g = "sqrt(4*b1^2 + 4*b2^2 + 4*b3^2)";
+        let pivot = format!(
+            "1/2*b1^2*b2^2*{g}/(b3^2*(b1^2 + b2^2)) + 1/2*b2^4*{g}/(b3^2*(b1^2 + b2^2)) \
+             + 1/2*b1^2*{g}/(b1^2 + b2^2) - b2^2*{g}/(2*b3^2) + 1/2*b2^2*{g}/(b1^2 + b2^2) - {g}/2"
+        );
+        for text in [
+            "1/(2*x + 2*y) - 1/(x + y)/2",
+            "3/(-2*x + 4*y) + 3/(2*(x - 2*y))",
+            "1/(1/x + 1) - x/(x + 1)",
+            "(x/(y + 1))^2*(y + 1)^2 - x^2",
+            "1/(a*b*(a^2*c/(-a^2*b + a*b^2) - 2*a*b*c/(-a^2*b + a*b^2) + b^2*c/(-a^2*b + a*b^2) + a/b - 1)) - 1/((a - b)*(a - c))",
+            pivot.as_str(),
+        ] {
+            let e = parse(text);
+            assert!(crate::cas::normal(&e).is_zero(), "{text}");
+        }
+    }
+
+    fn has_negative_power(e: &Expr) -> bool {
+        match e.node() {
+            Node::Pow(_, p) if p.as_number().is_some_and(Number::is_negative) => true,
+            _ => e.children().iter().any(has_negative_power),
+        }
+    }
+
+    #[test]
+    fn the_fraction_has_the_value_of_the_expression() {
+        let at = |s: &str| match s {
+            "x" => Some(0.7),
+            "y" => Some(-1.3),
+            "a" => Some(2.5),
+            _ => None,
+        };
+        for text in [
+            "1/(2*x + 2*y) + a/(x + y)",
+            "-3/(-2*x + 4*y)^2 + 1/(x - 2*y)/5",
+            "1/(1/x + 1/y)^3 + 0.5/(3*x + 6)",
+            "(x/(2*y + 2))^2 - sqrt(x + 4)/(4*a - 8*x)",
+            "1/(x/(a + 1) - 1/(2*y))",
+        ] {
+            let e = parse(text);
+            let (n, d) = numer_denom(&e);
+            let value = e.eval_f64(&at).expect("real");
+            let fraction = n.eval_f64(&at).expect("real") / d.eval_f64(&at).expect("real");
+            assert!(
+                (value - fraction).abs() < 1e-12 * value.abs().max(1.0),
+                "{text}: {value} vs {fraction}"
+            );
+            assert!(
+                !has_negative_power(&d),
+                "{text}: denominator {}",
+                crate::cas::to_matlab(&d)
+            );
+        }
+    }
 }
