@@ -252,6 +252,65 @@ fn systems() {
     check_error(&["Dx + Dy = 0", "Dx + Dy = 1"], "determinant is constant");
 }
 
+/// The right-hand sides of `u = expr` lines, evaluated at `values`.
+fn evaluate_lines(text: &str, values: &[(&str, f64)]) -> Vec<f64> {
+    text.lines()
+        .map(|line| {
+            let (_, rhs) = line.split_once(" = ").expect("a `u = expr` line");
+            let ast = odelab::syntax::parse_expression_at(rhs, 0).expect("the answer parses");
+            let e = odelab::cas::lower(&ast).expect("the answer lowers");
+            let lookup = |s: &str| values.iter().find(|(n, _)| *n == s).map(|(_, v)| *v);
+            e.eval_f64(&lookup).expect("a real value")
+        })
+        .collect()
+}
+
+#[test]
+fn a_chain_of_compartments_is_solved_block_by_block() {
+    // x' = -a x, y' = a x - b y, z' = b y - c z: the operator is lower
+    // triangular, its determinant (r + a)(r + b)(r + c) (the product of the
+    // diagonal). From x(0) = 1, y(0) = z(0) = 0, Bateman's solution:
+    //   x = e^-at,  y = a (e^-at - e^-bt)/(b - a),
+    //   z = ab [e^-at/((b-a)(c-a)) + e^-bt/((a-b)(c-b)) + e^-ct/((a-c)(b-c))].
+    // Before, the expanded cubic with symbolic coefficients was refused.
+    let args = [
+        "Dx = -a*x",
+        "Dy = a*x - b*y",
+        "Dz = b*y - c*z",
+        "x(0)=1",
+        "y(0)=0",
+        "z(0)=0",
+    ];
+    let text = solve(&args);
+    for (a, b, c) in [(1.0, 2.0, 3.0), (0.5, 3.0, 1.25), (2.0, 0.3, 0.7)] {
+        for t in [0.0, 0.4, 1.7] {
+            let got = evaluate_lines(&text, &[("a", a), ("b", b), ("c", c), ("t", t)]);
+            let e = |k: f64| f64::exp(-k * t);
+            let want = [
+                e(a),
+                a * (e(a) - e(b)) / (b - a),
+                a * b
+                    * (e(a) / ((b - a) * (c - a))
+                        + e(b) / ((a - b) * (c - b))
+                        + e(c) / ((a - c) * (b - c))),
+            ];
+            for (g, w) in got.iter().zip(want) {
+                assert!(
+                    (g - w).abs() < 1e-12,
+                    "{text}
+at a={a} b={b} c={c} t={t}: {g} vs {w}"
+                );
+            }
+        }
+    }
+    let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+    let steps = dsolve_command(&args, None, false, true).expect("solved");
+    assert!(
+        steps.contains("operator determinant: (a + r)*(b + r)*(c + r) = 0"),
+        "{steps}"
+    );
+}
+
 #[test]
 fn cases_a_peer_suite_holds() {
     // The beam: r^4 = k^4 gives r = ±k, ±k*i (k > 0 taken as physical).

@@ -79,6 +79,89 @@ fn determinant(m: &[Vec<Expr>]) -> Expr {
     }
 }
 
+/// The unknowns grouped into the diagonal blocks of a block-triangular
+/// form of `m` (the strongly connected components of "equation `i`
+/// involves unknown `j`", by Tarjan's algorithm), each block in
+/// increasing order.
+fn diagonal_blocks(m: &[Vec<Expr>]) -> Vec<Vec<usize>> {
+    struct Search<'a> {
+        m: &'a [Vec<Expr>],
+        index: Vec<Option<usize>>,
+        low: Vec<usize>,
+        on_stack: Vec<bool>,
+        stack: Vec<usize>,
+        next: usize,
+        blocks: Vec<Vec<usize>>,
+    }
+    impl Search<'_> {
+        // Recursion depth is at most the number of unknowns (≤ MAX_UNKNOWNS).
+        fn visit(&mut self, v: usize) {
+            self.index[v] = Some(self.next);
+            self.low[v] = self.next;
+            self.next += 1;
+            self.stack.push(v);
+            self.on_stack[v] = true;
+            for w in 0..self.m.len() {
+                if w == v || self.m[v][w].is_zero() {
+                    continue;
+                }
+                match self.index[w] {
+                    None => {
+                        self.visit(w);
+                        self.low[v] = self.low[v].min(self.low[w]);
+                    }
+                    Some(iw) if self.on_stack[w] => self.low[v] = self.low[v].min(iw),
+                    Some(_) => {}
+                }
+            }
+            if Some(self.low[v]) == self.index[v] {
+                let mut block = Vec::new();
+                while let Some(w) = self.stack.pop() {
+                    self.on_stack[w] = false;
+                    block.push(w);
+                    if w == v {
+                        break;
+                    }
+                }
+                block.sort_unstable();
+                self.blocks.push(block);
+            }
+        }
+    }
+    let n = m.len();
+    let mut search = Search {
+        m,
+        index: vec![None; n],
+        low: vec![0; n],
+        on_stack: vec![false; n],
+        stack: Vec::new(),
+        next: 0,
+        blocks: Vec::new(),
+    };
+    for v in 0..n {
+        if search.index[v].is_none() {
+            search.visit(v);
+        }
+    }
+    search.blocks.sort_by_key(|b| b[0]);
+    search.blocks
+}
+
+/// Add `root` to `roots`, adding multiplicities when it is already there
+/// (two blocks can share a root: `Dx = 0, Dy = 0`).
+fn merge_root(roots: &mut Vec<CharRoot>, root: CharRoot) {
+    let same = |r: &CharRoot| {
+        cas::normal(&r.re.minus(&root.re)).is_zero() && cas::normal(&r.im.minus(&root.im)).is_zero()
+    };
+    match roots.iter_mut().find(|r| same(r)) {
+        Some(r) => {
+            r.multiplicity += root.multiplicity;
+            r.exact &= root.exact;
+        }
+        None => roots.push(root),
+    }
+}
+
 /// `Σ_k a_k D^k y`.
 fn apply(coeffs: &[Expr], y: &Expr, var: &str) -> Expr {
     let mut d = y.clone();
@@ -139,25 +222,40 @@ fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution>
                 .collect()
         })
         .collect();
-    let det = cas::expand(&determinant(&matrix))?;
-    let det_coeffs = cas::poly::coefficients(&det, CHAR_VAR)?;
-    if det_coeffs.len() < 2 {
+    // The determinant of a block-triangular operator (an unknown that
+    // does not feed back into the others) is the product of its diagonal
+    // blocks' determinants: each is solved on its own, so a chain of
+    // compartments gives linear factors, not one quartic.
+    let mut factors = Vec::new();
+    let mut rs: Vec<CharRoot> = Vec::new();
+    let mut degree = 0;
+    for block in diagonal_blocks(&matrix) {
+        let sub: Vec<Vec<Expr>> = block
+            .iter()
+            .map(|&i| block.iter().map(|&j| matrix[i][j].clone()).collect())
+            .collect();
+        let det = cas::expand(&determinant(&sub))?;
+        let coeffs = cas::poly::coefficients(&det, CHAR_VAR)?;
+        degree += coeffs.len().saturating_sub(1);
+        if coeffs.len() >= 2 {
+            for root in roots_of(&coeffs, a)? {
+                merge_root(&mut rs, root);
+            }
+        }
+        factors.push(det);
+    }
+    if degree < 1 {
         return Err(OdeError::NotAnOde(
             "the system's operator determinant is constant: it determines the unknowns without integration constants, or not at all".into(),
         ));
     }
+    let det = Expr::mul(factors);
+    let shown = cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]);
     let mut steps = vec![explain::text(
         "operator determinant",
-        format!(
-            "{} = 0",
-            cas::to_matlab(&cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]))
-        ),
-        format!(
-            "{}=0",
-            cas::to_latex(&cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]))
-        ),
+        format!("{} = 0", cas::to_matlab(&shown)),
+        format!("{}=0", cas::to_latex(&shown)),
     )];
-    let rs = roots_of(&det_coeffs, a)?;
     let fundamental = basis(&rs, &p.var);
     let dimension = fundamental.len();
 
@@ -188,10 +286,10 @@ fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution>
     }
     let flat: Vec<&str> = names.iter().flatten().map(String::as_str).collect();
     let solved = cas::solve_linear_free(&equations, &flat)?;
-    if solved.free.len() != det_coeffs.len() - 1 {
+    if solved.free.len() != degree {
         return Err(OdeError::IncompleteSolution {
             found: solved.free.len(),
-            expected: det_coeffs.len() - 1,
+            expected: degree,
         });
     }
     let taken: Vec<Expr> = p.equations.iter().chain(&p.conditions).cloned().collect();
