@@ -18,6 +18,7 @@ pub mod factor;
 pub mod latex;
 pub mod limit;
 pub mod lower;
+pub mod mpoly;
 pub mod number;
 pub mod poly;
 pub mod pretty;

@@ -282,6 +282,9 @@ fn a_chain_of_compartments_is_solved_block_by_block() {
         "z(0)=0",
     ];
     let text = solve(&args);
+    // The common factor (a - b)(a - c) of x's coefficient cancels (a
+    // multivariate gcd): x is printed as Bateman's e^-at.
+    assert!(text.starts_with("x = exp(-a*t)\n"), "{text}");
     for (a, b, c) in [(1.0, 2.0, 3.0), (0.5, 3.0, 1.25), (2.0, 0.3, 0.7)] {
         for t in [0.0, 0.4, 1.7] {
             let got = evaluate_lines(&text, &[("a", a), ("b", b), ("c", c), ("t", t)]);

@@ -272,6 +272,9 @@ pub fn cancel(e: &Expr) -> Option<Expr> {
     }
     let mut n = expand(&n).ok()?;
     let mut d = expand(&d).ok()?;
+    if let Some(c) = cancel_in_several_symbols(&n, &d) {
+        return Some(c);
+    }
     for s in n.symbols().into_iter().chain(d.symbols()) {
         let (Ok(cn), Ok(cd)) = (coefficients(&n, &s), coefficients(&d, &s)) else {
             continue;
@@ -295,6 +298,23 @@ pub fn cancel(e: &Expr) -> Option<Expr> {
     let (n, d) = cancel_factors(n, d);
     let (d, n) = cancel_factors(d, n);
     Some(n.divide(&d))
+}
+
+/// `n/d` in lowest terms when both are polynomials in two or more
+/// symbols, by their multivariate gcd (`mpoly`), the denominator's lead
+/// positive; `None` when they are not, or the gcd gives up.
+fn cancel_in_several_symbols(n: &Expr, d: &Expr) -> Option<Expr> {
+    let (vars, pn, pd, scale) = super::mpoly::from_fraction(n, d)?;
+    let g = super::mpoly::gcd(&pn, &pd)?;
+    let (mut qn, mut qd) = (pn.divide_exact(&g)?, pd.divide_exact(&g)?);
+    if qd.leads_negative() {
+        (qn, qd) = (qn.negated(), qd.negated());
+    }
+    Some(
+        Expr::num(scale)
+            .times(&qn.to_expr(&vars))
+            .divide(&qd.to_expr(&vars)),
+    )
 }
 
 /// The factors of `e` (a product's factors, or `e` itself) as (base, power).
@@ -410,6 +430,28 @@ mod tests {
         match e.node() {
             Node::Pow(_, p) if p.as_number().is_some_and(Number::is_negative) => true,
             _ => e.children().iter().any(has_negative_power),
+        }
+    }
+
+    #[test]
+    fn common_factors_in_several_symbols_cancel() {
+        // By hand: a^2 b - a b^2 = ab(a - b); the Bateman chain's
+        // coefficient is (a - b)(a - c) a b^2 (a - b) over the same;
+        // (x^2 - y^2)/(x + y) = x - y; 6xy + 4 = 2(3xy + 2).
+        for (text, want) in [
+            ("(a^2*b - a*b^2)/(a*b*(a - b))", "1"),
+            (
+                "(a^2*(a^2*b^2 - a*b^3) + a*b*(-a^2*b^2 + a*b^3) + a*c*(-a^2*b^2 + a*b^3) + b*c*(a^2*b^2 - a*b^3))/(a*b*(a^3*b - 2*a^2*b^2 - a^2*b*c + a*b^3 + 2*a*b^2*c - b^3*c))",
+                "1",
+            ),
+            ("(x^2 - y^2)/(3*x + 3*y)", "x/3 - y/3"),
+            ("(6*x*y + 4)/(9*x*y + 6)", "2/3"),
+            ("(a*b - b^2)/(b*c - a*c)", "-b/c"),
+        ] {
+            let got = crate::cas::normal(&parse(text));
+            let want = parse(want);
+            assert!(crate::cas::normal(&got.minus(&want)).is_zero(), "{text}: {}", crate::cas::to_matlab(&got));
+            assert!(got.size() <= want.size() + 2, "{text}: {}", crate::cas::to_matlab(&got));
         }
     }
 
