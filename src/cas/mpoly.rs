@@ -255,10 +255,19 @@ fn from_expr(e: &Expr, vars: &[Rc<str>]) -> Option<(MPoly, BigInt)> {
 /// heuristic gives up or the work grows too large.
 pub fn gcd(f: &MPoly, g: &MPoly) -> Option<MPoly> {
     let nvars = f.terms.first().or(g.terms.first())?.0.len();
-    heuristic_gcd(f, g, nvars)
+    let mut calls = 0;
+    heuristic_gcd(f, g, nvars, &mut calls)
 }
 
-fn heuristic_gcd(f: &MPoly, g: &MPoly, nvars: usize) -> Option<MPoly> {
+/// Most recursive calls of one `gcd`: each level tries up to six points,
+/// so without a cap the failures of many symbols would multiply.
+const MAX_CALLS: usize = 2_000;
+
+fn heuristic_gcd(f: &MPoly, g: &MPoly, nvars: usize, calls: &mut usize) -> Option<MPoly> {
+    *calls += 1;
+    if *calls > MAX_CALLS {
+        return None;
+    }
     if f.is_zero() {
         return Some(g.primitive().scaled(&g.content()));
     }
@@ -278,7 +287,7 @@ fn heuristic_gcd(f: &MPoly, g: &MPoly, nvars: usize) -> Option<MPoly> {
         }
         let (ff, gg) = (f.evaluate(var, &xi), g.evaluate(var, &xi));
         if !ff.is_zero() && !gg.is_zero() {
-            if let Some(hh) = heuristic_gcd(&ff, &gg, nvars) {
+            if let Some(hh) = heuristic_gcd(&ff, &gg, nvars, calls) {
                 let h = from_digits(&hh, var, &xi)?.primitive();
                 if f.divide_exact(&h).is_some() && g.divide_exact(&h).is_some() {
                     return Some(h.scaled(&c));
