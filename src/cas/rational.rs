@@ -98,6 +98,11 @@ impl Denominator {
     }
 }
 
+/// Highest integer power that is put over one bar or made primitive
+/// (`(x/2)^k` is `x^k/2^k`): the number's power is computed, and a typed
+/// `(x/2)^(10^9)` must not ask for a billion-bit integer.
+const MAX_SPLIT_POWER: i64 = 64;
+
 /// `e = N / D`, with `D` held apart.
 fn split(e: &Expr) -> (Expr, Denominator) {
     match e.node() {
@@ -114,10 +119,13 @@ fn split(e: &Expr) -> (Expr, Denominator) {
         Node::Pow(b, p) => match p.as_number() {
             Some(k) if k.is_negative() => reciprocal_power(b, k.neg()),
             // (N/D)^k = N^k / D^k.
-            Some(k) if k.as_i64().is_some_and(|j| j > 0) => {
+            Some(k)
+                if k.as_i64()
+                    .is_some_and(|j| (1..=MAX_SPLIT_POWER).contains(&j)) =>
+            {
                 let (nb, db) = split(b);
-                if db.is_one() {
-                    return (e.clone(), db);
+                if db.is_one() || !k.as_i64().is_some_and(|j| small_power(&db.number, j)) {
+                    return (e.clone(), Denominator::one());
                 }
                 (Expr::pow(nb, p.clone()), db.power(k))
             }
@@ -155,14 +163,16 @@ fn reciprocal_power(b: &Expr, k: Number) -> (Expr, Denominator) {
         d.push(b.clone(), k);
         (Expr::int(1), d)
     };
-    let Some(j) = k.as_i64().filter(|j| *j > 0) else {
+    let Some(j) = k.as_i64().filter(|j| (1..=MAX_SPLIT_POWER).contains(j)) else {
         return opaque(b, k);
     };
     let (nb, db) = split(b);
-    if nb.is_zero() {
+    if nb.is_zero() || !small_power(&db.number, j) {
         return opaque(b, k);
     }
-    let (multiplier, d) = denominator_of(&nb, j);
+    let Some((multiplier, d)) = denominator_of(&nb, j) else {
+        return opaque(b, k);
+    };
     let top = Expr::pow(db.to_expr(), Expr::int(j));
     (top.times(&multiplier), d)
 }
@@ -171,7 +181,7 @@ fn reciprocal_power(b: &Expr, k: Number) -> (Expr, Denominator) {
 /// that must multiply the numerator: a sum raised to an integer power is
 /// made primitive (`1/(2*x + 2*y)` is `(1/2) / (x + y)`), its content
 /// going to the number and the numerator.
-fn denominator_of(e: &Expr, j: i64) -> (Expr, Denominator) {
+fn denominator_of(e: &Expr, j: i64) -> Option<(Expr, Denominator)> {
     let mut d = Denominator::one();
     let mut multiplier = BigRational::one();
     let mut rest = Vec::new();
@@ -181,6 +191,9 @@ fn denominator_of(e: &Expr, j: i64) -> (Expr, Denominator) {
     };
     for f in factors {
         if let Some(r) = f.as_number().and_then(Number::as_rational) {
+            if !small_power(r.numer(), j) || !small_power(r.denom(), j) {
+                return None;
+            }
             multiplier *= num_traits::pow::Pow::pow(r, j as u64);
             continue;
         }
@@ -194,11 +207,15 @@ fn denominator_of(e: &Expr, j: i64) -> (Expr, Denominator) {
             continue;
         };
         let content = match (base.node(), power.as_i64()) {
-            (Node::Add(terms), Some(m)) if m > 0 => sum_content(terms).map(|c| (c, m)),
+            (Node::Add(terms), Some(m)) if (1..=MAX_SPLIT_POWER).contains(&m) => {
+                sum_content(terms).map(|c| (c, m))
+            }
             _ => None,
         };
         match content {
-            Some((c, m)) if !c.is_one() => {
+            Some((c, m))
+                if !c.is_one() && small_power(c.numer(), m) && small_power(c.denom(), m) =>
+            {
                 let primitive = Expr::mul(vec![Expr::num(Number::Rational(c.recip())), base]);
                 d.push(primitive, power);
                 multiplier *= num_traits::pow::Pow::pow(&c, m as u64);
@@ -217,7 +234,13 @@ fn denominator_of(e: &Expr, j: i64) -> (Expr, Denominator) {
     let top = rest
         .into_iter()
         .fold(top, |acc, f| acc.times(&Expr::pow(f, Expr::int(-j))));
-    (top, d)
+    Some((top, d))
+}
+
+/// Whether `n^j` stays short enough to compute on the way (a few
+/// thousand bits).
+fn small_power(n: &BigInt, j: i64) -> bool {
+    n.bits().saturating_mul(j.unsigned_abs()) <= 1 << 14
 }
 
 /// The content `c` of a sum with exact rational coefficients, so that the
@@ -430,6 +453,20 @@ mod tests {
         match e.node() {
             Node::Pow(_, p) if p.as_number().is_some_and(Number::is_negative) => true,
             _ => e.children().iter().any(has_negative_power),
+        }
+    }
+
+    #[test]
+    fn only_small_powers_are_put_over_one_bar() {
+        let (n, d) = numer_denom(&parse("(x/(2*y + 2))^3"));
+        assert_eq!((n, d), (parse("x^3"), parse("8*(y + 1)^3")));
+        // Past the cap the sum is not made primitive (no 2^k is computed).
+        for k in ["65", "1000000000"] {
+            let (n, d) = numer_denom(&parse(&format!("(x/(2*y + 2))^{k}")));
+            assert_eq!(
+                (n, d),
+                (parse(&format!("x^{k}")), parse(&format!("(2*y + 2)^{k}")))
+            );
         }
     }
 
