@@ -250,6 +250,12 @@ fn systems() {
         "x = C1*sin(t) - C2*cos(t)\ny = C1*cos(t) + C2*sin(t)\nz = C3 + t",
     );
     check_error(&["Dx + Dy = 0", "Dx + Dy = 1"], "determinant is constant");
+    // A singular block beside a regular one: the whole determinant is
+    // (r + 1)·0 = 0, refused the same way.
+    check_error(
+        &["Dx + Dy = 0", "Dx + Dy = 1", "Dz = -z + x"],
+        "determinant is constant",
+    );
 }
 
 /// The right-hand sides of `u = expr` lines, evaluated at `values`.

@@ -5,8 +5,12 @@
 //! basis belonging to the roots of `det P(s)`; an ansatz with unknown
 //! coefficients, equated term by term, leaves exactly as many free
 //! coefficients as the solution space has dimensions, and those become
-//! `C1, C2, …`. A forcing gets a polynomial-times-exponential trial of
-//! degree raised by the resonance multiplicity, found the same way.
+//! `C1, C2, …`. The determinant is taken block by block: the strongly
+//! connected components of "equation `i` involves unknown `j`" (Tarjan,
+//! SIAM J. Comput. 1 (1972)) put the operator in block-triangular form,
+//! whose determinant is the product of the diagonal blocks'. A forcing
+//! gets a polynomial-times-exponential trial of degree raised by the
+//! resonance multiplicity, found the same way.
 //!
 //! Owns: `SystemProblem`, `SystemSolution` and `dsolve_system`. It must
 //! not read text (see `input`).
@@ -244,7 +248,8 @@ fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution>
         }
         factors.push(det);
     }
-    if degree < 1 {
+    // One singular block makes the whole determinant zero.
+    if degree < 1 || factors.iter().any(Expr::is_zero) {
         return Err(OdeError::NotAnOde(
             "the system's operator determinant is constant: it determines the unknowns without integration constants, or not at all".into(),
         ));
