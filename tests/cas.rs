@@ -156,6 +156,20 @@ fn printing_reads_like_a_textbook() {
         Expr::int(3),
     ]);
     check(&v, "-3*sqrt(3)*t*exp(-sqrt(3)*t) - 3*exp(-sqrt(3)*t) + 3");
+    // A coefficient splits across the bar over a root or power of a sum,
+    // which read back as printed; over a bare sum it leads, since
+    // `1/(2*(x + y))` would read back as `1/(2*x + 2*y)`.
+    let s = x().plus(&Expr::sym("y"));
+    let half = Expr::frac(3, 2);
+    for (exponent, text) in [
+        (Expr::frac(-1, 2), "3/(2*sqrt(x + y))"),
+        (Expr::int(-2), "3/(2*(x + y)^2)"),
+        (Expr::int(-1), "3/2/(x + y)"),
+    ] {
+        let e = half.times(&Expr::pow(s.clone(), exponent));
+        check(&e, text);
+        assert_eq!(parse(text), e, "{text}");
+    }
 }
 
 #[test]

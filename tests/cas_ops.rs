@@ -126,6 +126,46 @@ fn simplification() {
     check(|v| cas::simplify(v, &pos), "abs(x) + sign(x)", "x + 1");
 }
 
+/// `(g*S)^p = g^p*S^p` for `g >= 0` when `g^p` has no root left: each
+/// expected form by hand (symbols are real, so `sqrt(m^2) = |m|`; the
+/// factor comes out of a sum when every term has it).
+#[test]
+fn roots_give_up_their_clean_factors() {
+    let none = Assumptions::new();
+    let s = |v: &Expr| cas::simplify(v, &none);
+    check(s, "sqrt(4*x + 4*y)", "2*sqrt(x + y)");
+    // 8 = 2^2*2: only the square comes out.
+    check(s, "sqrt(8*x + 8*y)", "2*sqrt(2*x + 2*y)");
+    check(s, "sqrt(2*x + 2*y)", "sqrt(2*x + 2*y)");
+    check(s, "sqrt(4*m^2*x)", "2*sqrt(x)*abs(m)");
+    check(s, "sqrt(x^2*y^2 + x^2)", "sqrt(y^2 + 1)*abs(x)");
+    // x^5 = x^4*x; |x|^2 is x^2.
+    check(s, "(x^5*y)^(1/2)", "x^2*sqrt(x*y)");
+    // 12 = 2^2*3, below the bar: 1/sqrt(4*S) = 1/(2*sqrt(S)).
+    check(s, "1/sqrt(12*x^2 + 12*y^2)", "1/(2*sqrt(3*x^2 + 3*y^2))");
+    // A cube of a real of unknown sign stays under the real cube root
+    // (x^3 < 0 for x < 0); the number comes out.
+    check(s, "(27*x^3*y)^(1/3)", "3*(x^3*y)^(1/3)");
+    // The Lorentz system's frequency (SymPy's test_linear_new_order1_type2
+    // _de_lorentz): sqrt(4*m^4*q^2*(b1^2 + b2^2))/(2*m^3) = |q|*sqrt(..)/|m|
+    // with m^2/m^3 = 1/m.
+    check(
+        s,
+        "sqrt(4*b1^2*m^4*q^2 + 4*b2^2*m^4*q^2)/(2*m^3)",
+        "sqrt(b1^2 + b2^2)*abs(q)/m",
+    );
+    let mut pos = Assumptions::new();
+    pos.set(
+        "x",
+        Facts {
+            positive: true,
+            ..Facts::default()
+        },
+    );
+    check(|v| cas::simplify(v, &pos), "sqrt(x^3*y)", "x*sqrt(x*y)");
+    check(|v| cas::simplify(v, &pos), "(x^3*y)^(1/3)", "x*y^(1/3)");
+}
+
 #[test]
 fn simplify_is_idempotent_on_the_examples() {
     let none = Assumptions::new();

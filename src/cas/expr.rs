@@ -1091,7 +1091,7 @@ fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
 
 /// `n = outside^q * inside` with `inside` free of q-th powers of primes up
 /// to 10 000 (`None` for numbers too large to factor that way).
-fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
+pub(crate) fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
     if n.bits() > 200 {
         return None;
     }

@@ -530,8 +530,8 @@ fn write_sum(out: &mut String, e: &Expr) {
 }
 
 /// A term in MATLAB text: a rational coefficient leads when nothing is
-/// below the bar (`3/2*sin(4*t)`), or when a sum is below it (`2*(x + y)`
-/// would read back as `2*x + 2*y`), except that a unit fraction goes below
+/// below the bar (`3/2*sin(4*t)`), or when a bare sum is below it
+/// (`2*(x + y)` would read back as `2*x + 2*y`), except that a unit fraction goes below
 /// (`x/2`, `pi/4`); otherwise it splits across the bar (`F*t/(2*m*wn)`,
 /// `1/(2*sqrt(x))`). Several factors below the bar are grouped: `/(m*wn)`.
 fn write_term(out: &mut String, term: &Term) {
@@ -543,10 +543,9 @@ fn write_term(out: &mut String, term: &Term) {
             write_at(out, f, POWER);
         }
     };
-    let sum_below = term
-        .denom
-        .iter()
-        .any(|d| matches!(d.split_power().0.node(), Node::Add(_)));
+    // Only a bare sum: `/(2*(x + y))` would read back as `1/(2*x + 2*y)`,
+    // where `/(2*sqrt(x + y))` and `/(2*(x + y)^2)` read back as printed.
+    let sum_below = term.denom.iter().any(|d| matches!(d.node(), Node::Add(_)));
     match term.magnitude() {
         Magnitude::Exact(p, q) if !(term.denom.is_empty() || q.is_one() || sum_below) => {
             let lead = !p.is_one() || term.numer.is_empty();

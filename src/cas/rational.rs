@@ -208,7 +208,7 @@ fn denominator_of(e: &Expr, j: i64) -> Option<(Expr, Denominator)> {
         };
         let content = match (base.node(), power.as_i64()) {
             (Node::Add(terms), Some(m)) if (1..=MAX_SPLIT_POWER).contains(&m) => {
-                sum_content(terms).map(|c| (c, m))
+                sum_content(&base, terms).map(|c| (c, m))
             }
             _ => None,
         };
@@ -246,7 +246,15 @@ fn small_power(n: &BigInt, j: i64) -> bool {
 /// The content `c` of a sum with exact rational coefficients, so that the
 /// sum is `c` times a primitive one (integer coprime coefficients, the
 /// lead term's positive); `None` when a coefficient is not exact.
-fn sum_content(terms: &[Expr]) -> Option<BigRational> {
+fn sum_content(sum: &Expr, terms: &[Expr]) -> Option<BigRational> {
+    let c = rational_content(terms)?;
+    Some(if sum.leads_negative() { -c } else { c })
+}
+
+/// The positive content of a sum's terms: the gcd of their rational
+/// coefficients' numerators over the lcm of their denominators; `None`
+/// when a coefficient is not exact or every one is zero.
+pub(crate) fn rational_content(terms: &[Expr]) -> Option<BigRational> {
     let mut numer = BigInt::from(0);
     let mut denom = BigInt::from(1);
     for t in terms {
@@ -258,12 +266,7 @@ fn sum_content(terms: &[Expr]) -> Option<BigRational> {
     if numer.is_zero() {
         return None;
     }
-    let sign = if Expr::add(terms.to_vec()).leads_negative() {
-        -1
-    } else {
-        1
-    };
-    Some(BigRational::new(BigInt::from(sign) * numer, denom))
+    Some(BigRational::new(numer, denom))
 }
 
 /// A common multiple of denominators: each base with its largest

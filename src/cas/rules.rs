@@ -33,5 +33,6 @@ pub const RULES: &[Rule] = &[
     sign::ABS,
     sign::SIGN,
     sign::SPLIT_ROOT,
+    sign::ROOT_CONTENT,
     sign::POWER_OF_POWER,
 ];
