@@ -701,3 +701,227 @@ fn a_numeric_purely_imaginary_root_gives_cos_and_sin_without_exp() {
     assert_eq!(undamped.len(), 2, "{answer}");
     assert!(undamped.iter().all(|t| !t.contains("exp")), "{answer}");
 }
+
+/// The classic fourth-order Runge–Kutta method on `y' = A y` with `steps`
+/// steps over `[0, t]`: an independent route to a linear system's value.
+fn rk4_linear(a: &[Vec<f64>], y0: &[f64], t: f64, steps: usize) -> Vec<f64> {
+    let f = |y: &[f64]| -> Vec<f64> {
+        a.iter()
+            .map(|row| row.iter().zip(y).map(|(p, q)| p * q).sum())
+            .collect()
+    };
+    let axpy = |y: &[f64], k: &[f64], h: f64| -> Vec<f64> {
+        y.iter().zip(k).map(|(p, q)| p + h * q).collect()
+    };
+    let h = t / steps as f64;
+    let mut y = y0.to_vec();
+    for _ in 0..steps {
+        let k1 = f(&y);
+        let k2 = f(&axpy(&y, &k1, h / 2.0));
+        let k3 = f(&axpy(&y, &k2, h / 2.0));
+        let k4 = f(&axpy(&y, &k3, h));
+        for j in 0..y.len() {
+            y[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+    }
+    y
+}
+
+#[test]
+fn systems_with_numeric_eigenvalues_are_solved() {
+    // Found by a held-out corpus: every system whose determinant has roots
+    // known only as decimals was refused ("found 0 arbitrary constants"):
+    // the decimal coefficient equations never showed their dependencies to
+    // exact zero tests. Each answer is compared with RK4 on y' = A y.
+    // x' = y, y' = z, z' = -x - y: det = r^3 + r + 1, an irreducible cubic.
+    let text = solve(&[
+        "Dx = y",
+        "Dy = z",
+        "Dz = -x - y",
+        "x(0)=1",
+        "y(0)=0",
+        "z(0)=0",
+    ]);
+    let a = vec![
+        vec![0.0, 1.0, 0.0],
+        vec![0.0, 0.0, 1.0],
+        vec![-1.0, -1.0, 0.0],
+    ];
+    for t in [0.5, 1.0, 2.5] {
+        let want = rk4_linear(&a, &[1.0, 0.0, 0.0], t, 4000);
+        let got = evaluate_lines(&text, &[("t", t)]);
+        for (g, w) in got.iter().zip(&want) {
+            assert!(
+                (g - w).abs() < 1e-9,
+                "t = {t}: {got:?} against {want:?}\n{text}"
+            );
+        }
+    }
+    // Three equal masses between walls (the seeds' chain with m = k = 1):
+    // x'' = -2x + y, y'' = x - 2y + z, z'' = y - 2z, from x(0) = 1 at rest.
+    // The modes are 2 - sqrt(2), 2, 2 + sqrt(2), so det = (r^2 + 2)(r^4 +
+    // 4 r^2 + 2), whose quartic's roots are written in nested surds or
+    // decimals: either way the six constants must be found.
+    let text = solve(&[
+        "D2x = -2*x + y",
+        "D2y = x - 2*y + z",
+        "D2z = y - 2*z",
+        "x(0)=1",
+        "Dx(0)=0",
+        "y(0)=0",
+        "Dy(0)=0",
+        "z(0)=0",
+        "Dz(0)=0",
+    ]);
+    // As a first-order system in (x, y, z, x', y', z').
+    let mut a = vec![vec![0.0; 6]; 6];
+    for k in 0..3 {
+        a[k][k + 3] = 1.0;
+    }
+    a[3][0] = -2.0;
+    a[3][1] = 1.0;
+    a[4][0] = 1.0;
+    a[4][1] = -2.0;
+    a[4][2] = 1.0;
+    a[5][1] = 1.0;
+    a[5][2] = -2.0;
+    for t in [0.7, 3.0] {
+        let want = rk4_linear(&a, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0], t, 4000);
+        let got = evaluate_lines(&text, &[("t", t)]);
+        for (g, w) in got.iter().zip(&want[..3]) {
+            assert!(
+                (g - w).abs() < 1e-8,
+                "t = {t}: {got:?} against {want:?}\n{text}"
+            );
+        }
+    }
+}
+
+#[test]
+fn repeated_symbolic_roots_keep_every_solution() {
+    // (D^2 + w^2)^2 x = 0: the roots ±w*i are double, so t*cos(w t) and
+    // t*sin(w t) belong to the basis. Before, each factor's roots came
+    // separately and the answer was (C1 + C3)*cos(t*w) + (C2 + C4)*sin(t*w),
+    // which satisfies the equation but has two independent functions, not
+    // four. From x(0) = 1 and the first three derivatives 0 the solution is
+    // cos(w t) + w t sin(w t)/2 (by hand: its second derivative is
+    // -w^3 t sin(w t)/2, 0 at t = 0, and its third -w^3 sin(w t)/2 - w^4 t
+    // cos(w t)/2, 0 too).
+    let text = solve(&[
+        "D4x + 2*w^2*D2x + w^4*x = 0",
+        "x(0)=1",
+        "Dx(0)=0",
+        "D2x(0)=0",
+        "D3x(0)=0",
+    ]);
+    for (w, t) in [(1.0, 0.3), (2.5, 1.7), (0.4, 6.0)] {
+        let got = evaluate_lines(&text, &[("w", w), ("t", t)])[0];
+        let want = (w * t).cos() + w * t * (w * t).sin() / 2.0;
+        assert!(
+            (got - want).abs() < 1e-12,
+            "w = {w}, t = {t}: {got} against {want}\n{text}"
+        );
+    }
+    let general = solve(&["D4x + 2*w^2*D2x + w^4*x = 0"]);
+    // (C3*t + C1)*cos(t*w) + (C4*t + C2)*sin(t*w)
+    assert!(
+        general.contains("C4*t") && general.contains("C3*t"),
+        "{general}"
+    );
+    // (D^2 - a^2)^2 x = 0: the double real roots ±|a|.
+    // exp(-t*abs(a))*(C2*t + C1) + exp(t*abs(a))*(C4*t + C3)
+    let general = solve(&["D4x - 2*a^2*D2x + a^4*x = 0"]);
+    assert!(
+        general.contains("C2*t") && general.contains("C4*t"),
+        "{general}"
+    );
+}
+
+#[test]
+fn a_biquadratic_with_a_square_discriminant_has_real_form() {
+    // (D^2 + a^2)(D^2 + b^2) x = 0 expanded: r^2 = -a^2 or -b^2, so the
+    // basis is cos and sin of a t and b t. Before, the roots were square
+    // roots of (-a^2 - b^2 ± sqrt((a^2 - b^2)^2))/2 in exp(...), complex
+    // for real a, b. From x = x' = x'' = 0 and x''' = 1 at 0 the solution
+    // is (sin(b t)/b - sin(a t)/a)/(a^2 - b^2) (its third derivative at 0
+    // is (a^2 - b^2)/(a^2 - b^2) = 1).
+    let text = solve(&[
+        "D4x + (a^2 + b^2)*D2x + a^2*b^2*x = 0",
+        "x(0)=0",
+        "Dx(0)=0",
+        "D2x(0)=0",
+        "D3x(0)=1",
+    ]);
+    assert!(!text.contains("*i") && !text.contains("i*"), "{text}");
+    for (a, b, t) in [(1.2, 0.7, 1.0), (3.0, 0.5, 2.2)] {
+        let got = evaluate_lines(&text, &[("a", a), ("b", b), ("t", t)])[0];
+        let want = ((b * t).sin() / b - (a * t).sin() / a) / (a * a - b * b);
+        assert!(
+            (got - want).abs() < 1e-12,
+            "a = {a}, b = {b}, t = {t}: {got} against {want}\n{text}"
+        );
+    }
+}
+
+#[test]
+fn a_power_of_an_exponential_is_an_exponential_forcing() {
+    // exp(-t)*sinh(t) = (1 - exp(-2t))/2. Particular: 1/2 - exp(-2t)/10
+    // ((4 + 1) A = -1/2). From rest: x(0) = 0 gives C1 = -1/2 + 1/10 =
+    // -2/5, x'(0) = 0 gives 2/10 + C2 = 0.
+    let text = solve(&["D2x + x = exp(-t)*sinh(t)", "x(0)=0", "Dx(0)=0"]);
+    for t in [0.3, 1.0, 4.0] {
+        let got = evaluate_lines(&text, &[("t", t)])[0];
+        let want = 0.5 - (-2.0 * t).exp() / 10.0 - 0.4 * t.cos() - 0.2 * t.sin();
+        assert!(
+            (got - want).abs() < 1e-13,
+            "t = {t}: {got} against {want}\n{text}"
+        );
+    }
+}
+
+#[test]
+fn meaningless_equations_and_conditions_are_refused() {
+    // Found by a held-out corpus: each gave an answer.
+    check_error(&["D2x + x = 1/0"], "division by zero");
+    check_error(
+        &["D2x - x = 0", "x(0)=1", "x(Inf)=0"],
+        "not a finite number",
+    );
+    check_error(&["D2x + NaN*x = 0"], "not a finite number");
+    check_error(&["D2x + x = 0 = 1"], "a second `=`");
+    check_error(
+        &["D2x + x = 0", "x(0)=1", "x"],
+        "also the name of an unknown",
+    );
+}
+
+#[test]
+fn a_cube_of_a_parameter_gives_its_cube_roots() {
+    // x''' - a^3 x = 0: r^3 = a^3 has the roots a*w^j for the cube roots
+    // of unity w^j, whatever the sign of a (before: refused, naming the
+    // internal variable). With x(0) = x'(0) = 0 and x''(0) = 1, x is
+    // Σ_j exp(r_j t)/p'(r_j) with p'(r) = 3 r^2 (residues of 1/p), here
+    // summed in complex arithmetic.
+    let text = solve(&["D3x - a^3*x = 0", "x(0)=0", "Dx(0)=0", "D2x(0)=1"]);
+    assert!(!text.contains("odelab_"), "{text}");
+    for (a, t) in [(1.3, 0.9), (0.5, 3.0)] {
+        let mut want = 0.0;
+        for j in 0..3 {
+            let angle = 2.0 * std::f64::consts::PI * f64::from(j) / 3.0;
+            let (re, im) = (a * angle.cos(), a * angle.sin());
+            // exp(r t) / (3 r^2) with r = re + im i.
+            let (er, ei) = (
+                (re * t).exp() * (im * t).cos(),
+                (re * t).exp() * (im * t).sin(),
+            );
+            let (r2r, r2i) = (3.0 * (re * re - im * im), 3.0 * 2.0 * re * im);
+            let d = r2r * r2r + r2i * r2i;
+            want += (er * r2r + ei * r2i) / d;
+        }
+        let got = evaluate_lines(&text, &[("a", a), ("t", t)])[0];
+        assert!(
+            (got - want).abs() < 1e-12,
+            "a = {a}, t = {t}: {got} against {want}\n{text}"
+        );
+    }
+}

@@ -17,6 +17,7 @@
 
 use num_complex::Complex64;
 use num_rational::BigRational;
+use num_traits::Signed;
 
 use super::assume::{Assumptions, Sign};
 use super::error::{CasError, CasResult};
@@ -173,8 +174,17 @@ fn exact_or_numeric(c: &[Expr]) -> Vec<Expr> {
 fn biquadratic(c: &[Expr]) -> Vec<Expr> {
     let mut out = Vec::new();
     // The roots y themselves are square-rooted next, so their signs must
-    // show: x^4 - a^2 gives y = ±abs(a), not ±a.
-    for y in quadratic(&c[4], &c[2], &c[0], false) {
+    // show: x^4 - a^2 gives y = ±abs(a), not ±a. A discriminant that is a
+    // square of a polynomial gives ys without roots when their signs show
+    // anyway: x^4 + (a^2 + b^2) x^2 + a^2 b^2 gives y = -a^2, -b^2, not
+    // (-a^2 - b^2 ± sqrt((a^2 - b^2)^2))/2, whose sign nothing decides.
+    let squared = quadratic(&c[4], &c[2], &c[0], true);
+    let ys = if squared.iter().all(|y| sign_of(y).is_some()) {
+        squared
+    } else {
+        quadratic(&c[4], &c[2], &c[0], false)
+    };
+    for y in ys {
         let r = complex_sqrt(&y);
         out.push(normal(&r.negate()));
         out.push(r);
@@ -232,6 +242,22 @@ fn binomial(c: &[Expr]) -> Option<Vec<Expr>> {
         return None;
     }
     let w = normal(&c[0].negate().divide(&c[n]));
+    // An odd power of an expression of unknown sign, x^3 - a^3: its real
+    // root times the n-th roots of unity, whatever the sign of a.
+    if sign_of(&w).is_none() && n % 2 == 1 {
+        let b = odd_root(&w, n as i64)?;
+        let i = Expr::constant(Constant::I);
+        return Some(
+            (0..n as i64)
+                .map(|j| {
+                    let turn = Expr::frac(2 * j, n as i64).times(&Expr::constant(Constant::Pi));
+                    let unit = Expr::call(Func::Cos, vec![turn.clone()])
+                        .plus(&i.times(&Expr::call(Func::Sin, vec![turn])));
+                    normal(&b.times(&unit))
+                })
+                .collect(),
+        );
+    }
     let positive = sign_of(&w)?;
     let magnitude = if positive {
         w.clone()
@@ -251,6 +277,31 @@ fn binomial(c: &[Expr]) -> Option<Vec<Expr>> {
             })
             .collect(),
     )
+}
+
+/// The real `n`-th root (odd `n`) of a monomial that is an `n`-th power:
+/// `-8*a^3*b^6` gives `-2*a*b^2`; `None` otherwise.
+fn odd_root(w: &Expr, n: i64) -> Option<Expr> {
+    let factors = match w.node() {
+        Node::Mul(fs) => fs.clone(),
+        _ => vec![w.clone()],
+    };
+    let mut out = Vec::with_capacity(factors.len());
+    for f in &factors {
+        if let Some(r) = f.as_number().and_then(Number::as_rational) {
+            let root = Expr::pow(Expr::num(Number::Rational(r.abs())), Expr::frac(1, n));
+            root.as_number()?;
+            out.push(if r.is_negative() { root.negate() } else { root });
+            continue;
+        }
+        let (b, k) = f.split_power();
+        let k = k.as_number()?.as_i64()?;
+        if k % n != 0 {
+            return None;
+        }
+        out.push(Expr::pow(b, Expr::int(k / n)));
+    }
+    Some(Expr::mul(out))
 }
 
 /// The two roots of `a x^2 + b x + c` (distinct: the caller has removed
@@ -283,11 +334,13 @@ fn quadratic(a: &Expr, b: &Expr, c: &Expr, polynomial: bool) -> Vec<Expr> {
     ]
 }
 
-/// A polynomial `p` with `p^2 = e`, for `e` a polynomial in its symbols of
-/// degree two in the first of them (`a^2 - 2*a*b + b^2` gives `a - b`,
-/// `4*w^2` gives `2*w`), or a positive number; `None` when `e` is not such
-/// a square. Found as `sqrt(lead)*s + middle/(2*sqrt(lead))` and checked by
-/// squaring.
+/// A polynomial `p` with `p^2 = e`, for `e` a polynomial in its symbols
+/// of even degree in the first of them (`a^2 - 2*a*b + b^2` gives `a - b`,
+/// `a^4 - 2*a^2*b^2 + b^4` gives `a^2 - b^2`, `4*w^2` gives `2*w`), or a
+/// positive number; `None` when `e` is not such a square. Found
+/// coefficient by coefficient from the top, as a square root of a power
+/// series is (`q_k = sqrt(c_2k)`, then each `q_j` from the coefficient of
+/// `s^(k+j)`), and checked by squaring.
 pub fn polynomial_sqrt(e: &Expr) -> Option<Expr> {
     let e = normal(e);
     if e.is_zero() {
@@ -299,18 +352,36 @@ pub fn polynomial_sqrt(e: &Expr) -> Option<Expr> {
     let symbols = e.symbols();
     let s = symbols.first()?;
     let c = coefficients(&e, s).ok()?;
-    if c.len() != 3 {
+    let degree = c.len().checked_sub(1)?;
+    if degree == 0 || degree % 2 != 0 || degree > 16 {
         return None;
     }
-    let lead = polynomial_sqrt(&c[2])?;
+    let k = degree / 2;
+    let lead = polynomial_sqrt(&c[degree])?;
     if lead.is_zero() {
         return None;
     }
-    let p = normal(
-        &lead
-            .times(&Expr::sym(s))
-            .plus(&c[1].divide(&Expr::int(2).times(&lead))),
-    );
+    let two_lead = Expr::int(2).times(&lead);
+    let mut q = vec![Expr::int(0); k + 1];
+    q[k] = lead;
+    for j in (0..k).rev() {
+        // The coefficient of s^(k+j) in p^2: 2 q_k q_j plus the products of
+        // the q found already.
+        let known: Vec<Expr> = (j + 1..=k)
+            .filter_map(|a| {
+                let b = (k + j).checked_sub(a)?;
+                (b > j && b <= k).then(|| q[a].times(&q[b]))
+            })
+            .collect();
+        q[j] = normal(&c[k + j].minus(&Expr::add(known)).divide(&two_lead));
+    }
+    let x = Expr::sym(s);
+    let p = normal(&Expr::add(
+        q.iter()
+            .enumerate()
+            .map(|(j, qj)| qj.times(&Expr::pow(x.clone(), Expr::int(j as i64))))
+            .collect(),
+    ));
     normal(&p.times(&p).minus(&e)).is_zero().then_some(p)
 }
 
@@ -501,6 +572,25 @@ pub fn solve_linear(eqs: &[Expr], unknowns: &[&str]) -> CasResult<Vec<Expr>> {
     Ok(solved.values)
 }
 
+/// The value of a decimal (inexact) number.
+fn inexact_value(e: &Expr) -> Option<f64> {
+    e.as_number().filter(|n| !n.is_exact()).map(Number::to_f64)
+}
+
+/// Whether the decimal `next = v - product` is rounding error: below
+/// `1e-9` of the terms it came from. Numeric characteristic roots make
+/// the coefficient equations decimal, and a rank decided by exact zero
+/// tests would see none of their dependencies (a numerical rank is
+/// decided with a tolerance: Golub & Van Loan, Matrix Computations,
+/// §5.4.1).
+fn cancelled(next: &Expr, v: &Expr, product: &Expr) -> bool {
+    let value = |e: &Expr| e.as_number().map(Number::to_f64);
+    match (inexact_value(next), value(v), value(product)) {
+        (Some(x), Some(a), Some(b)) => x.abs() <= 1e-9 * (a.abs() + b.abs()),
+        _ => false,
+    }
+}
+
 /// Every solution of a linear system: the unknowns left free keep their
 /// own symbols, and the others are given in terms of them.
 #[derive(Debug, Clone, PartialEq)]
@@ -533,16 +623,35 @@ pub fn solve_linear_free(eqs: &[Expr], unknowns: &[&str]) -> CasResult<LinearSol
             row.push(a);
         }
         row.push(normal(&super::subs::substitute(&eq, &zeros).negate()));
+        // A decimal entry that is rounding error of the others (-w^2 + 2
+        // with w = 1.4142135623730951 is -4.4e-16) is zero.
+        let largest = row
+            .iter()
+            .filter_map(|v| v.as_number().map(|n| n.to_f64().abs()))
+            .fold(0.0, f64::max);
+        for v in row.iter_mut() {
+            if inexact_value(v).is_some_and(|x| x.abs() <= 1e-11 * largest) {
+                *v = Expr::int(0);
+            }
+        }
         rows.push(row);
     }
-    // Gauss–Jordan elimination with the simplest non-zero pivot.
+    // Gauss–Jordan elimination with the simplest non-zero pivot, or among
+    // decimals the largest (partial pivoting).
     let mut pivot_cols = Vec::new();
     let mut r = 0;
     for col in 0..n {
-        let Some(p) = (r..rows.len())
-            .filter(|&k| !rows[k][col].is_zero())
-            .min_by_key(|&k| rows[k][col].size())
-        else {
+        let candidates = (r..rows.len()).filter(|&k| !rows[k][col].is_zero());
+        let decimal = |k: &usize| inexact_value(&rows[*k][col]);
+        let chosen = if candidates.clone().all(|k| decimal(&k).is_some()) {
+            candidates.max_by(|a, b| {
+                let (x, y) = (decimal(a).unwrap_or(0.0), decimal(b).unwrap_or(0.0));
+                x.abs().total_cmp(&y.abs())
+            })
+        } else {
+            candidates.min_by_key(|&k| rows[k][col].size())
+        };
+        let Some(p) = chosen else {
             continue;
         };
         rows.swap(r, p);
@@ -558,7 +667,13 @@ pub fn solve_linear_free(eqs: &[Expr], unknowns: &[&str]) -> CasResult<LinearSol
             let factor = rows[k][col].clone();
             let pivot_row = rows[r].clone();
             for (v, p) in rows[k].iter_mut().zip(&pivot_row) {
-                *v = normal(&v.minus(&factor.times(p)));
+                let product = factor.times(p);
+                let next = normal(&v.minus(&product));
+                *v = if cancelled(&next, v, &product) {
+                    Expr::int(0)
+                } else {
+                    next
+                };
             }
         }
         pivot_cols.push(col);

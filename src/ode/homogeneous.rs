@@ -69,7 +69,15 @@ pub fn roots_forced(
     if coeffs.len() == 3 && coeffs.iter().any(|c| !c.is_constant()) {
         return symbolic_quadratic(coeffs, a, forced);
     }
-    let found = cas::solve_polynomial(&p, CHAR_VAR)?;
+    let found = cas::solve_polynomial(&p, CHAR_VAR).map_err(|e| match e {
+        // The characteristic variable by the name the steps print.
+        cas::CasError::NotPolynomial { expr, what, .. } => cas::CasError::NotPolynomial {
+            expr: cas::substitute(&expr, &[(CHAR_VAR, Expr::sym("r"))]),
+            what,
+            var: "r".into(),
+        },
+        e => e,
+    })?;
     let mut out = Vec::new();
     for r in found {
         let (re, im) = cas::solve::re_im(&r.value);
@@ -85,23 +93,45 @@ pub fn roots_forced(
         };
         let sign = a.decide_sign(&im);
         match sign {
-            Sign::Zero => out.push(CharRoot {
-                re,
-                im: Expr::int(0),
-                multiplicity: r.multiplicity,
-                exact: r.exact,
-            }),
-            Sign::Positive => out.push(CharRoot {
-                re,
-                im,
-                multiplicity: r.multiplicity,
-                exact: r.exact,
-            }),
+            Sign::Zero => merge_root(
+                &mut out,
+                CharRoot {
+                    re,
+                    im: Expr::int(0),
+                    multiplicity: r.multiplicity,
+                    exact: r.exact,
+                },
+            ),
+            Sign::Positive => merge_root(
+                &mut out,
+                CharRoot {
+                    re,
+                    im,
+                    multiplicity: r.multiplicity,
+                    exact: r.exact,
+                },
+            ),
             Sign::Negative => {}
             _ => return Err(OdeError::UndecidedSign { expr: im }),
         }
     }
     Ok(out)
+}
+
+/// Add `root` to `roots`, adding multiplicities when it is already there
+/// (two blocks of a system can share a root, `Dx = 0, Dy = 0`, and a
+/// symbolic polynomial's roots can come once per factor, `(r^2 + w^2)^2`).
+pub(super) fn merge_root(roots: &mut Vec<CharRoot>, root: CharRoot) {
+    let same = |r: &CharRoot| {
+        cas::normal(&r.re.minus(&root.re)).is_zero() && cas::normal(&r.im.minus(&root.im)).is_zero()
+    };
+    match roots.iter_mut().find(|r| same(r)) {
+        Some(r) => {
+            r.multiplicity += root.multiplicity;
+            r.exact &= root.exact;
+        }
+        None => roots.push(root),
+    }
 }
 
 /// `a2 r^2 + a1 r + a0` with symbolic coefficients.

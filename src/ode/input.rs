@@ -146,6 +146,15 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
             arg: k,
             span: Some(err.span),
         })?;
+        if let Ast::Binary(BinOp::Eq, a, b) = &e.node {
+            if let Some(span) = equals_sign_inside(a).or_else(|| equals_sign_inside(b)) {
+                return Err(InputError {
+                    message: "a second `=` in one equation: give each equation or condition as its own argument".into(),
+                    arg: k,
+                    span: Some(span),
+                });
+            }
+        }
         if !matches!(e.node, Ast::Binary(BinOp::Eq, ..)) && !has_free_derivative(&e) {
             return Err(InputError {
                 message: "expected an equation or a condition such as x(0) = 1".into(),
@@ -168,6 +177,15 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
             span: None,
         });
     }
+    if unknowns.contains(&var) {
+        return Err(InputError {
+            message: format!(
+                "the independent variable `{var}` is also the name of an unknown: name one of them otherwise"
+            ),
+            arg: texts.len().min(args.len().saturating_sub(1)),
+            span: None,
+        });
+    }
     let mut out = Parsed {
         equations: Vec::new(),
         conditions: Vec::new(),
@@ -180,6 +198,13 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
             arg: k,
             span: lower_span(&err),
         })?;
+        if let Some(message) = undefined(&lowered) {
+            return Err(InputError {
+                message,
+                arg: k,
+                span: Some(e.span),
+            });
+        }
         if has_free_derivative(e) {
             out.equations.push(lowered);
         } else if let Some(name) = unknown_at_every_point(&lowered, &unknowns, &var) {
@@ -204,6 +229,49 @@ pub fn from_strings(args: &[String]) -> Result<Parsed, InputError> {
         });
     }
     Ok(out)
+}
+
+/// Where an `=` sits inside one side of an equation (`D2x + x = 0 = 1`).
+fn equals_sign_inside(e: &SExpr) -> Option<Span> {
+    if matches!(e.node, Ast::Binary(BinOp::Eq, ..)) {
+        return Some(e.span);
+    }
+    match &e.node {
+        Ast::Binary(_, a, b) => equals_sign_inside(a).or_else(|| equals_sign_inside(b)),
+        Ast::Unary(_, a) | Ast::Paren(a) => equals_sign_inside(a),
+        Ast::Call(_, args) => args.iter().find_map(equals_sign_inside),
+        _ => None,
+    }
+}
+
+/// Why an equation or condition has no value: a division by zero
+/// (`D2x + x = 1/0`), or an unknown at a point that is not a finite number
+/// (`x(Inf) = 0`, a limit rather than a condition).
+fn undefined(e: &Expr) -> Option<String> {
+    if let Err(err) = crate::cas::check::check(e) {
+        return Some(err.to_string());
+    }
+    point_not_finite(e)
+}
+
+fn point_not_finite(e: &Expr) -> Option<String> {
+    // `Inf` and `NaN` are not parameters.
+    if let Some(name) = e.as_symbol() {
+        if matches!(name, "Inf" | "inf" | "NaN" | "nan") {
+            return Some(format!(
+                "{name} is not a finite number: give coefficients and points as numbers or parameters"
+            ));
+        }
+    }
+    if let crate::cas::Node::Fun(f, _, arg) = e.node() {
+        if arg.is_constant() && !arg.eval_f64(&|_| None).is_some_and(f64::is_finite) {
+            return Some(format!(
+                "a condition on {f} at {} is not at a finite point: give the value at a number, such as {f}(0) = 1",
+                crate::cas::to_matlab(arg)
+            ));
+        }
+    }
+    e.children().iter().find_map(point_not_finite)
 }
 
 /// The first unknown that `e` uses as a function of the variable itself

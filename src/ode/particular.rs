@@ -74,7 +74,7 @@ fn shape_of(term: &Expr, t: &str) -> OdeResult<(Expr, Expr, u32)> {
 
 /// The forcing's terms grouped into families.
 pub fn families(forcing: &Expr, t: &str) -> OdeResult<Vec<Family>> {
-    let expanded = cas::linearize_trig(&hyperbolic_as_exp(forcing))?;
+    let expanded = exp_powers(&cas::linearize_trig(&hyperbolic_as_exp(forcing))?, t);
     let terms = match expanded.node() {
         Node::Add(v) => v.clone(),
         _ if expanded.is_zero() => Vec::new(),
@@ -105,6 +105,48 @@ pub fn families(forcing: &Expr, t: &str) -> OdeResult<Vec<Family>> {
         }
     }
     Ok(out)
+}
+
+/// `exp(u)^k = exp(k*u)` for integer `k`, and `exp(a)*exp(b) = exp(a +
+/// b)`: `exp(-t)*sinh(t)` expands to `exp(t)*exp(-t)/2 - exp(-t)^2/2`,
+/// which is `1/2 - exp(-2*t)/2`.
+fn exp_powers(e: &Expr, t: &str) -> Expr {
+    // The argument of `f` as a power of exp: exp(u)^k is (k*u).
+    let exponent = |f: &Expr| -> Option<Expr> {
+        let (b, k) = f.split_power();
+        k.as_number().and_then(|n| n.as_i64())?;
+        match b.node() {
+            Node::Call(Func::Exp, u) if u.len() == 1 => Some(k.times(&u[0])),
+            _ => None,
+        }
+    };
+    // exp(u) as exp(the part of u free of t) times exp(the rest), as the
+    // families want it: exp(x - 1) is exp(-1)*exp(x).
+    let split = |u: Expr| -> Vec<Expr> {
+        let u = cas::expand(&u).unwrap_or(u);
+        let terms = match u.node() {
+            Node::Add(ts) => ts.clone(),
+            _ => vec![u.clone()],
+        };
+        let (free, rest): (Vec<Expr>, Vec<Expr>) = terms.into_iter().partition(|x| x.free_of(t));
+        vec![
+            Expr::call(Func::Exp, vec![Expr::add(free)]),
+            Expr::call(Func::Exp, vec![Expr::add(rest)]),
+        ]
+    };
+    e.map_bottom_up(&mut |x| match x.node() {
+        Node::Pow(..) => exponent(&x).map_or(x, |u| Expr::mul(split(u))),
+        // exp(a)*exp(b) = exp(a + b): exp(t)*exp(-t) is 1.
+        Node::Mul(fs) if fs.iter().filter(|f| exponent(f).is_some()).count() > 1 => {
+            let (exps, rest): (Vec<&Expr>, Vec<&Expr>) =
+                fs.iter().partition(|f| exponent(f).is_some());
+            let sum = Expr::add(exps.iter().filter_map(|f| exponent(f)).collect());
+            let mut out: Vec<Expr> = rest.into_iter().cloned().collect();
+            out.extend(split(sum));
+            Expr::mul(out)
+        }
+        _ => x,
+    })
 }
 
 /// `sinh(u) = (exp(u) - exp(-u))/2`, `cosh(u) = (exp(u) + exp(-u))/2`: a

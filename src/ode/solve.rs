@@ -318,6 +318,19 @@ fn solve_case(
     }
 
     let fundamental = basis(&rs, &p.var);
+    // A root counted twice gives a basis function twice and so fewer
+    // independent solutions than the order: never return that answer.
+    let distinct = fundamental
+        .iter()
+        .enumerate()
+        .filter(|(k, f)| !fundamental[..*k].contains(f))
+        .count();
+    if distinct != n || fundamental.len() != n {
+        return Err(OdeError::IncompleteSolution {
+            found: distinct,
+            expected: n,
+        });
+    }
     let taken: Vec<Expr> = std::iter::once(p.equation.clone())
         .chain(p.conditions.iter().cloned())
         .collect();

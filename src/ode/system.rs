@@ -19,7 +19,7 @@ use crate::cas::{self, Assumptions, Expr};
 
 use super::error::{OdeError, OdeResult};
 use super::explain;
-use super::homogeneous::{basis, roots_of, CharRoot, CHAR_VAR};
+use super::homogeneous::{basis, merge_root, roots_of, CharRoot, CHAR_VAR};
 use super::linear::extract_many;
 use super::particular::{coefficient_equations, families, trial_terms};
 use super::solve::{
@@ -151,19 +151,27 @@ fn diagonal_blocks(m: &[Vec<Expr>]) -> Vec<Vec<usize>> {
     search.blocks
 }
 
-/// Add `root` to `roots`, adding multiplicities when it is already there
-/// (two blocks can share a root: `Dx = 0, Dy = 0`).
-fn merge_root(roots: &mut Vec<CharRoot>, root: CharRoot) {
-    let same = |r: &CharRoot| {
-        cas::normal(&r.re.minus(&root.re)).is_zero() && cas::normal(&r.im.minus(&root.im)).is_zero()
-    };
-    match roots.iter_mut().find(|r| same(r)) {
-        Some(r) => {
-            r.multiplicity += root.multiplicity;
-            r.exact &= root.exact;
+/// The roots by their decimal values (an exact rational stays as it is);
+/// `None` when a root has parameters in it.
+fn decimal_roots(rs: Vec<CharRoot>) -> Option<Vec<CharRoot>> {
+    let rational = |e: &Expr| e.as_number().is_some_and(|n| n.is_exact());
+    let decimal = |e: &Expr| -> Option<Expr> {
+        if rational(e) {
+            return Some(e.clone());
         }
-        None => roots.push(root),
-    }
+        let v = e.eval_f64(&|_| None).filter(|v| v.is_finite())?;
+        Some(Expr::num(cas::Number::float(v)))
+    };
+    rs.into_iter()
+        .map(|r| {
+            Some(CharRoot {
+                exact: r.exact && rational(&r.re) && rational(&r.im),
+                re: decimal(&r.re)?,
+                im: decimal(&r.im)?,
+                multiplicity: r.multiplicity,
+            })
+        })
+        .collect()
 }
 
 /// `Σ_k a_k D^k y`.
@@ -183,11 +191,11 @@ fn apply(coeffs: &[Expr], y: &Expr, var: &str) -> Expr {
 
 /// Solve a system.
 pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution> {
-    match system_under(p, a) {
+    match system_or_decimal(p, a) {
         Err(OdeError::UndecidedSign { expr }) => {
             let (mut solution, step) =
                 physical_fallback(&p.equations, &p.var, a, expr, |positive| {
-                    system_under(p, positive)
+                    system_or_decimal(p, positive)
                 })?;
             solution.steps.insert(0, step);
             Ok(solution)
@@ -196,7 +204,19 @@ pub fn dsolve_system(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolu
     }
 }
 
-fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution> {
+/// The system solved with its exact roots, or, when exact elimination
+/// cannot see the dependencies among the ansatz's coefficients (nested
+/// surds such as `sqrt(2 + sqrt(2))*sqrt(2 - sqrt(2))`, which no rule
+/// reduces to `sqrt(2)`), with the roots' decimal values: marked inexact,
+/// as a numeric root is.
+fn system_or_decimal(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution> {
+    match system_under(p, a, false) {
+        Err(e @ OdeError::IncompleteSolution { .. }) => system_under(p, a, true).map_err(|_| e),
+        other => other,
+    }
+}
+
+fn system_under(p: &SystemProblem, a: &Assumptions, decimal: bool) -> OdeResult<SystemSolution> {
     let n = p.unknowns.len();
     if n > MAX_UNKNOWNS {
         return Err(OdeError::NotAnOde(format!(
@@ -253,6 +273,12 @@ fn system_under(p: &SystemProblem, a: &Assumptions) -> OdeResult<SystemSolution>
         return Err(OdeError::NotAnOde(
             "the system's operator determinant is constant: it determines the unknowns without integration constants, or not at all".into(),
         ));
+    }
+    if decimal {
+        rs = decimal_roots(rs).ok_or(OdeError::IncompleteSolution {
+            found: 0,
+            expected: degree,
+        })?;
     }
     let det = Expr::mul(factors);
     let shown = cas::substitute(&det, &[(CHAR_VAR, Expr::sym("r"))]);
