@@ -262,6 +262,22 @@ thread_local! {
     static STATE: Cell<State> = const { Cell::new(UNLIMITED) };
     /// Steps left in the current batch (see [`step`]).
     static COUNTDOWN: Cell<u64> = const { Cell::new(0) };
+    /// Calls of [`expired_now_and_then`] since it last looked.
+    static TICKS: Cell<u32> = const { Cell::new(0) };
+}
+
+/// [`expired`], looked at only on every 64th call on this thread: for
+/// recursions whose single call is cheap but whose whole can grow without
+/// bound (the product rule on a product of 773 factors, differentiated
+/// twice, asked for 4 GB). Once the budget is spent, every 64th call says
+/// so, which cuts every subtree of that many calls.
+pub fn expired_now_and_then() -> bool {
+    let tick = TICKS.with(|t| {
+        let n = t.get().wrapping_add(1);
+        t.set(n);
+        n
+    });
+    tick.is_multiple_of(64) && expired()
 }
 
 /// How often [`step`] looks at the clock (a power of two).

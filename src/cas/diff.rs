@@ -15,9 +15,18 @@ use super::error::{CasError, CasResult};
 use super::expr::{Constant, Expr, Func, Node};
 
 /// The derivative of `e` with respect to the symbol `x`.
+///
+/// Once the budget is spent it gives up: a NaN stands for the derivatives
+/// it has not taken (the spent budget is sticky, so whoever asked returns
+/// the budget's error, not this value). Derivatives can grow without
+/// bound — a product of n factors has an n-term derivative of n-factor
+/// products — and nothing else in the rules reads the clock.
 pub fn differentiate(e: &Expr, x: &str) -> Expr {
     if e.free_of(x) {
         return Expr::int(0);
+    }
+    if crate::budget::expired_now_and_then() {
+        return Expr::num(super::number::Number::float(f64::NAN));
     }
     match e.node() {
         Node::Num(_) | Node::Const(_) => Expr::int(0),
