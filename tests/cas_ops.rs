@@ -103,6 +103,19 @@ fn factoring() {
     check(|v| cas::collect(v, "x"), "a*x + b*x + c", "c + x*(a + b)");
 }
 
+/// The assumption `x > 0`.
+fn positive_x() -> Assumptions {
+    let mut pos = Assumptions::new();
+    pos.set(
+        "x",
+        Facts {
+            positive: true,
+            ..Facts::default()
+        },
+    );
+    pos
+}
+
 #[test]
 fn simplification() {
     let none = Assumptions::new();
@@ -114,14 +127,7 @@ fn simplification() {
     check(s, "1/(1 + sqrt(3))", "sqrt(3)/2 - 1/2");
     check(s, "C1*exp(2*t) + C2*exp(2*t)", "exp(2*t)*(C1 + C2)");
     check(s, "sqrt(x^2)", "abs(x)");
-    let mut pos = Assumptions::new();
-    pos.set(
-        "x",
-        Facts {
-            positive: true,
-            ..Facts::default()
-        },
-    );
+    let pos = positive_x();
     check(|v| cas::simplify(v, &pos), "sqrt(x^2)", "x");
     check(|v| cas::simplify(v, &pos), "abs(x) + sign(x)", "x + 1");
 }
@@ -154,14 +160,7 @@ fn roots_give_up_their_clean_factors() {
         "sqrt(4*b1^2*m^4*q^2 + 4*b2^2*m^4*q^2)/(2*m^3)",
         "sqrt(b1^2 + b2^2)*abs(q)/m",
     );
-    let mut pos = Assumptions::new();
-    pos.set(
-        "x",
-        Facts {
-            positive: true,
-            ..Facts::default()
-        },
-    );
+    let pos = positive_x();
     check(|v| cas::simplify(v, &pos), "sqrt(x^3*y)", "x*sqrt(x*y)");
     check(|v| cas::simplify(v, &pos), "(x^3*y)^(1/3)", "x*y^(1/3)");
 }
