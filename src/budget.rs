@@ -180,6 +180,13 @@ pub enum Exhausted {
         /// The mode.
         mode: &'static str,
     },
+    /// An expression about to be built would pass the node limit.
+    Nodes {
+        /// The allowance.
+        limit: usize,
+        /// The mode.
+        mode: &'static str,
+    },
     /// Ctrl-C.
     Interrupted,
 }
@@ -204,6 +211,10 @@ impl fmt::Display for Exhausted {
             Exhausted::Memory { limit, mode } => {
                 write!(f, "memory use above {} (the {mode} budget)", bytes(limit))
             }
+            Exhausted::Nodes { limit, mode } => write!(
+                f,
+                "an expression larger than {limit} nodes (the {mode} budget)"
+            ),
             Exhausted::Interrupted => write!(f, "Interrupted."),
         }
     }
@@ -329,6 +340,19 @@ pub fn expired() -> bool {
         cell.set(s);
         true
     })
+}
+
+/// Record that an expression about to be built would pass the node
+/// limit: the algebra calls this when it can tell the size of a result
+/// before building it (the product rule on a product of 773 factors),
+/// and the budget then counts as spent, as it would after a deadline.
+pub fn exceed_nodes() {
+    STATE.with(|cell| {
+        let mut s = cell.get();
+        let (limit, mode) = (s.limits.nodes, s.limits.mode);
+        hit(&mut s, Exhausted::Nodes { limit, mode });
+        cell.set(s);
+    });
 }
 
 /// Bytes allocated (net) on this thread since the budget began.

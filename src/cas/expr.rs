@@ -886,19 +886,7 @@ impl Expr {
     /// powers and products by their bases, sums, calls.
     pub fn cmp_canonical(&self, other: &Expr) -> Ordering {
         match (self.node(), other.node()) {
-            // By value as a float (NaN last), the inexact first, and two
-            // exact numbers with one float by their exact values: the
-            // order of a key, so a total order. (`partial_cmp` with NaN
-            // as equal to everything was not one: NaN = 2.0, NaN < 1 and
-            // 1 < 2.0, and the sort panicked, found by the grade fuzzer.)
-            (Node::Num(a), Node::Num(b)) => a
-                .to_f64()
-                .total_cmp(&b.to_f64())
-                .then_with(|| a.is_exact().cmp(&b.is_exact()))
-                .then_with(|| match (a.as_rational(), b.as_rational()) {
-                    (Some(x), Some(y)) => x.cmp(y),
-                    _ => Ordering::Equal,
-                }),
+            (Node::Num(a), Node::Num(b)) => a.cmp_canonical(b),
             (Node::Const(a), Node::Const(b)) => a.cmp(b),
             (Node::Sym(a), Node::Sym(b)) => a.cmp(b),
             // A power sorts with its base, then by exponent.

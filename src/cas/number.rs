@@ -83,6 +83,41 @@ impl Number {
         }
     }
 
+    /// The total order of numbers in canonical forms: by value as a float
+    /// (NaN last), the inexact first, and two exact numbers with one float
+    /// by their exact values — the order of a key, so a total order.
+    /// (`partial_cmp` with NaN as equal to everything was not one: NaN =
+    /// 2.0, NaN < 1 and 1 < 2.0, and the sort panicked, found by the grade
+    /// fuzzer.)
+    pub fn cmp_canonical(&self, other: &Number) -> std::cmp::Ordering {
+        if let (Some((a, b)), Some((c, d))) = (self.small_parts(), other.small_parts()) {
+            // Parts below 2^53 are exact as floats and their quotient is
+            // correctly rounded, so the float order never contradicts the
+            // exact one and the whole order is the exact one: a/b vs c/d
+            // with b, d > 0, without converting anything (sorting a sum
+            // of (t - k) factors spent most of its time in conversions).
+            return (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)));
+        }
+        self.to_f64()
+            .total_cmp(&other.to_f64())
+            .then_with(|| self.is_exact().cmp(&other.is_exact()))
+            .then_with(|| match (self.as_rational(), other.as_rational()) {
+                (Some(x), Some(y)) => x.cmp(y),
+                _ => std::cmp::Ordering::Equal,
+            })
+    }
+
+    /// An exact number's numerator and (positive) denominator, when both
+    /// are below 2^53 in magnitude.
+    fn small_parts(&self) -> Option<(i64, i64)> {
+        const EXACT_IN_F64: u64 = 1 << 53;
+        let Number::Rational(r) = self else {
+            return None;
+        };
+        let (n, d) = (r.numer().to_i64()?, r.denom().to_i64()?);
+        (n.unsigned_abs() < EXACT_IN_F64 && d.unsigned_abs() < EXACT_IN_F64).then_some((n, d))
+    }
+
     /// Whether exact.
     pub fn is_exact(&self) -> bool {
         matches!(self, Number::Rational(_))
@@ -458,6 +493,53 @@ mod tests {
     use super::*;
     use std::collections::hash_map::DefaultHasher;
     use std::hash::{Hash, Hasher};
+
+    /// The order by value as a float, then inexact before exact, then by
+    /// exact value: the definition `cmp_canonical`'s shortcut must agree
+    /// with.
+    fn by_definition(a: &Number, b: &Number) -> std::cmp::Ordering {
+        a.to_f64()
+            .total_cmp(&b.to_f64())
+            .then_with(|| a.is_exact().cmp(&b.is_exact()))
+            .then_with(|| match (a.as_rational(), b.as_rational()) {
+                (Some(x), Some(y)) => x.cmp(y),
+                _ => std::cmp::Ordering::Equal,
+            })
+    }
+
+    #[test]
+    fn numbers_sort_by_value_then_exactness() {
+        let ratio = |n: i64, d: i64| Number::Rational(BigRational::new(n.into(), d.into()));
+        let big = (1i64 << 53) + 1;
+        let mut numbers = vec![
+            Number::float(f64::NAN),
+            Number::float(-0.5),
+            Number::float(1.0 / 3.0),
+            Number::float(2.0),
+            ratio(big, 1),
+            ratio(big - 2, 1),
+            ratio(1, big),
+            ratio(1, big - 2),
+            long_fraction(200),
+            long_fraction(201),
+        ];
+        for n in -7..=7 {
+            for d in 1..=6 {
+                numbers.push(ratio(n, d));
+            }
+        }
+        for a in &numbers {
+            for b in &numbers {
+                assert_eq!(a.cmp_canonical(b), by_definition(a, b), "{a:?} vs {b:?}");
+            }
+        }
+        // By hand: 1/3 (exact) sorts after its float, and -7 before -1/6.
+        assert!(ratio(1, 3).cmp_canonical(&Number::float(1.0 / 3.0)).is_gt());
+        assert!(ratio(-7, 1).cmp_canonical(&ratio(-1, 6)).is_lt());
+        // 2^53 + 1 and 2^53 - 1 are both exact, so their order is exact
+        // although the first rounds to 2^53 as a float.
+        assert!(ratio(big, 1).cmp_canonical(&ratio(big - 2, 1)).is_gt());
+    }
 
     /// (3^k + 1)/2^k: a fraction of about 2.6 k bits with no common factor.
     fn long_fraction(k: u32) -> Number {
