@@ -257,6 +257,11 @@ struct State {
     /// The thread's allocation count when the budget began.
     memory_base: isize,
     hit: Option<Exhausted>,
+    /// Steps between two looks at the clock, adapted to what a step costs
+    /// (see [`next_clock_interval`]).
+    clock_every: u64,
+    /// When the clock was last looked at by [`step`].
+    last_look: Option<Instant>,
 }
 
 const UNLIMITED: State = State {
@@ -267,6 +272,8 @@ const UNLIMITED: State = State {
     output: 0,
     memory_base: 0,
     hit: None,
+    clock_every: 1,
+    last_look: None,
 };
 
 thread_local! {
@@ -291,8 +298,32 @@ pub fn expired_now_and_then() -> bool {
     tick.is_multiple_of(64) && expired()
 }
 
-/// How often [`step`] looks at the clock (a power of two).
+/// How often [`step`] looks at the clock at most (a power of two): the
+/// interval for cheap steps.
 const CLOCK_EVERY: u64 = 1024;
+
+/// The time [`step`] aims to leave between two looks at the clock.
+const CLOCK_TARGET: Duration = Duration::from_millis(5);
+
+/// The next number of steps between looks at the clock, from the last
+/// one and the time it took: divided by the power of two just above
+/// `took / CLOCK_TARGET` while a batch takes longer than
+/// [`CLOCK_TARGET`], doubled back towards [`CLOCK_EVERY`]
+/// while it takes under a quarter of it (a budget starts at one step, so
+/// cheap steps reach 1024 after ten looks). A loop whose every iteration
+/// adds 1 to four million numbers (10 ms) ran 10 s past a 2 s deadline
+/// with a fixed 1024; this way it is looked at after every iteration.
+fn next_clock_interval(every: u64, took: Duration) -> u64 {
+    if took > CLOCK_TARGET {
+        let ratio = took.as_nanos() / CLOCK_TARGET.as_nanos().max(1);
+        let shift = (128 - ratio.leading_zeros()).min(63);
+        (every >> shift).max(1)
+    } else if took < CLOCK_TARGET / 4 {
+        (every * 2).min(CLOCK_EVERY)
+    } else {
+        every
+    }
+}
 
 /// The limits in force on this thread.
 pub fn limits() -> Limits {
@@ -410,9 +441,16 @@ fn book_steps() -> Result<(), Exhausted> {
                 mode,
             }));
         }
+        if checked {
+            let now = Instant::now();
+            if let Some(last) = s.last_look {
+                s.clock_every = next_clock_interval(s.clock_every, now - last);
+            }
+            s.last_look = Some(now);
+        }
         // The next batch: until the clock is due or the steps run out.
         let to_limit = s.limits.steps.map_or(u64::MAX, |l| l - s.steps);
-        let to_clock = if checked { CLOCK_EVERY - 1 } else { u64::MAX };
+        let to_clock = if checked { s.clock_every - 1 } else { u64::MAX };
         s.batch = to_limit.min(to_clock).min(u64::MAX / 2);
         COUNTDOWN.with(|c| c.set(s.batch));
         cell.set(s);
@@ -500,6 +538,10 @@ pub fn within<T>(limits: Limits, f: impl FnOnce() -> T) -> (T, Option<Exhausted>
             output: 0,
             memory_base: odelab_memory::allocated(),
             hit: None,
+            // From one step, doubling while steps are cheap: the first
+            // batch must not be 1024 slow ones.
+            clock_every: 1,
+            last_look: None,
         })
     });
     COUNTDOWN.with(|c| c.set(0));
@@ -634,6 +676,30 @@ mod tests {
             }
         });
         assert!(matches!(hit, Some(Exhausted::Time { .. })));
+    }
+
+    #[test]
+    fn slow_steps_look_at_the_clock_more_often() {
+        // 20 ms steps against a 5 ms target: the interval starts at one
+        // step and is cut back at once, so a 100 ms deadline is seen
+        // within a few steps, not 1024.
+        let ((), hit) = within(wall(100), || {
+            let mut n = 0u64;
+            while step().is_ok() {
+                n += 1;
+                std::thread::sleep(Duration::from_millis(20));
+                assert!(n <= 40, "{n} slow steps past a 100 ms deadline");
+            }
+        });
+        assert!(matches!(hit, Some(Exhausted::Time { .. })));
+        // Halved per doubling of the time over the target, never below 1;
+        // doubled back up to the most for cheap steps.
+        let ms = Duration::from_millis;
+        assert_eq!(next_clock_interval(1024, ms(20)), 1024 >> 3);
+        assert_eq!(next_clock_interval(1024, ms(5_000)), 1);
+        assert_eq!(next_clock_interval(4, ms(0)), 8);
+        assert_eq!(next_clock_interval(1024, ms(0)), 1024);
+        assert_eq!(next_clock_interval(64, ms(3)), 64);
     }
 
     #[test]

@@ -85,8 +85,81 @@ fn huge_ranges_and_arrays_are_refused_before_allocating() {
         err.contains("9000000 elements exceeds the limit of 4194304"),
         "{err}"
     );
+    // 1e20 + 1 elements: past usize, whose wrapped count gave an empty
+    // range.
+    let (_, err) = strict("x = 0:1e-20:1;");
+    assert!(
+        err.starts_with("error: Requested array of 100000000000000000000 elements exceeds"),
+        "{err}"
+    );
     let (out, err) = eval_within("a = zeros(3000); disp(numel(a))", Limits::GENEROUS);
     assert_eq!((out.as_str(), err), ("9000000\n", None));
+}
+
+#[test]
+fn a_substitution_that_doubles_stops_at_the_node_limit() {
+    // Each subs doubles the tree (shared subtrees count every time, as
+    // every walk visits them); 2^18 nodes pass the grading limit of
+    // 200 000 nodes near the seventeenth.
+    let (_, err) = strict("syms x; e = x; for k = 1:60, e = subs(e, x, e^2 + x); end");
+    assert!(
+        err.starts_with("error: the result of subs would have more than 200000 nodes"),
+        "{err}"
+    );
+    let (out, err) = eval_within(
+        "syms x; e = x; for k = 1:3, e = subs(e, x, e^2 + x); end; disp(subs(e, x, 1))",
+        GRADING_UNTIMED,
+    );
+    // e_k(x) = e_{k-1}(e_{k-1}(x)^2 + x) with e_0(x) = x: e_1(1) = 2,
+    // e_2(1) = e_1(5) = 30, e_3(1) = e_2(901), worked in Python's
+    // integers.
+    assert_eq!((out.as_str(), err), ("436239829831924368848730\n", None));
+}
+
+#[test]
+fn a_slow_loop_body_still_meets_the_deadline() {
+    // Found by the hostile-input suite: with the clock read every 1024
+    // steps, a loop whose body takes 10 ms ran 10 s past a 2 s deadline.
+    // The clock is now read after each slow step. Measured: the run
+    // stops, with the time error; how soon is not asserted.
+    let limits = Limits {
+        wall: Some(Duration::from_millis(300)),
+        ..Limits::GRADING
+    };
+    let (_, err) = eval_within("x = ones(1, 4e6); while true, y = x + 1; end", limits);
+    let err = err.unwrap_or_default();
+    assert!(
+        err.starts_with("error: time limit of 0.3 s exceeded"),
+        "{err}"
+    );
+}
+
+#[test]
+fn concatenation_that_doubles_stops_at_the_element_limit() {
+    // Found by the hostile-input suite: `s = [s s]` forty times asked for
+    // 2^40 elements, past every limit, and aborted in the allocator.
+    // 2^23 = 8388608 is the first size past the grading limit of 2^22.
+    for (src, elements) in [
+        ("s = 'a'; for k = 1:40, s = [s s]; end", 8_388_608),
+        ("s = 1; for k = 1:40, s = [s; s]; end", 8_388_608),
+        ("c = {1}; for k = 1:40, c = [c c]; end", 8_388_608),
+        ("c = {1}; for k = 1:40, c = [c; c]; end", 8_388_608),
+        ("syms x; s = x; for k = 1:40, s = [s s]; end", 8_388_608),
+    ] {
+        let (_, err) = strict(src);
+        assert!(
+            err.starts_with(&format!(
+                "error: Requested array of {elements} elements exceeds the limit of 4194304 elements."
+            )),
+            "{src}: {err}"
+        );
+    }
+    // Up to the limit it is built: 2^22 characters.
+    let (out, err) = eval_within(
+        "s = 'a'; for k = 1:22, s = [s s]; end; disp(numel(s))",
+        GRADING_UNTIMED,
+    );
+    assert_eq!((out.as_str(), err), ("4194304\n", None));
 }
 
 #[test]
@@ -260,8 +333,11 @@ fn the_verification_derivatives_are_held_to_the_node_limit() {
     };
     let (_, err) = eval_within("x = dsolve('D3x + x = t^3*exp(t)*sin(t)')", small);
     let err = err.unwrap_or_default();
+    // Refused either once a derivative is built or, by the product
+    // rule's predicted width, before.
     assert!(
-        err.contains("a derivative would have more than 30 nodes"),
+        err.contains("a derivative would have more than 30 nodes")
+            || err.contains("an expression larger than 30 nodes"),
         "{err}"
     );
     let (out, err) = eval_within(

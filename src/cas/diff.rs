@@ -201,7 +201,12 @@ pub fn differentiate_n_bounded(e: &Expr, x: &str, n: u32) -> CasResult<Expr> {
     });
     match (d, hit) {
         (None, _) | (_, Some(crate::budget::Exhausted::Nodes { .. })) => Err(too_many),
-        (Some(_), Some(_)) => Err(CasError::OutOfTime),
+        (Some(_), Some(_)) => {
+            // Time, memory or Ctrl-C: the enclosing budget's own limits,
+            // which it records again here, so the error names them.
+            crate::budget::expired();
+            Err(CasError::OutOfTime)
+        }
         (Some(d), None) => Ok(d),
     }
 }

@@ -93,7 +93,10 @@ pub fn horzcat(parts: &[Array]) -> EvalResult<Array> {
     if kept.iter().any(|a| a.rows() != rows) {
         return Err(ErrorKind::ConcatMismatch.into());
     }
-    let cols: usize = kept.iter().map(|a| a.cols()).sum();
+    let cols = kept.iter().fold(0usize, |n, a| n.saturating_add(a.cols()));
+    // `s = [s s]` in a loop doubles: refused at the element limit, before
+    // the allocation that would fail.
+    super::index::check_size((rows, cols))?;
     let mut re = Vec::with_capacity(rows * cols);
     for a in &kept {
         re.extend_from_slice(a.re());
@@ -139,11 +142,11 @@ fn concat_cells(rows: Vec<Vec<Value>>) -> EvalResult<Value> {
         if parts.iter().any(|p| p.rows != r) {
             return Err(ErrorKind::ConcatMismatch.into());
         }
-        let mut data = Vec::new();
-        let mut cols = 0;
+        let cols = parts.iter().fold(0usize, |n, p| n.saturating_add(p.cols));
+        super::index::check_size((r, cols))?;
+        let mut data = Vec::with_capacity(r * cols);
         for p in &parts {
             data.extend(p.data.iter().cloned());
-            cols += p.cols;
         }
         row_cells.push(CellArray {
             rows: r,
@@ -162,7 +165,8 @@ fn stack_cells(rows: Vec<CellArray>) -> EvalResult<CellArray> {
     if rows.iter().any(|r| r.cols != cols) {
         return Err(ErrorKind::ConcatMismatch.into());
     }
-    let total: usize = rows.iter().map(|r| r.rows).sum();
+    let total = rows.iter().fold(0usize, |n, r| n.saturating_add(r.rows));
+    super::index::check_size((total, cols))?;
     let mut data = Vec::with_capacity(total * cols);
     for c in 0..cols {
         for r in &rows {

@@ -21,7 +21,9 @@ pub fn range_count(a: f64, s: f64, b: f64) -> usize {
     }
     let q = (b - a) / s;
     let tol = 3.0 * f64::EPSILON * a.abs().max(b.abs()) / s.abs();
-    (q + tol).floor() as usize + 1
+    // Saturating: `0:1e-20:1` has 1e20 + 1 elements, past usize, and a
+    // wrapped count of 0 gave an empty range instead of the size error.
+    ((q + tol).floor() as usize).saturating_add(1)
 }
 
 /// The last element of a non-empty range, as Octave computes it
@@ -72,7 +74,8 @@ pub(super) fn make_range(a: &Value, s: Option<&Value>, b: &Value) -> EvalResult<
     let n = range_count(x, step, y);
     if n > index::max_elements() {
         return Err(ErrorKind::TooLarge {
-            elements: n as f64,
+            // As a float, the count past usize is still right.
+            elements: ((y - x) / step).floor() + 1.0,
             limit: index::max_elements(),
         }
         .into());

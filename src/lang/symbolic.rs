@@ -708,6 +708,7 @@ fn join(parts: &[SymValue], horizontal: bool) -> EvalResult<SymValue> {
         }
         (parts.iter().map(|p| p.rows).sum(), c)
     };
+    super::index::check_size((rows, cols))?;
     let gather = |side: &dyn Fn(&SymValue) -> &[Expr]| -> Vec<Expr> {
         let mut out = Vec::with_capacity(rows * cols);
         if horizontal {

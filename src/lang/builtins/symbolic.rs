@@ -404,7 +404,19 @@ fn subs(_: &mut Ctx, args: &[Value], _: usize) -> EvalResult<Outputs> {
         (Some(r), Some(rel)) => SymValue::relations(body, rel, r.to_vec()),
         _ => body,
     };
+    // Refused past the node limit, counted no further than it: `e =
+    // subs(e, x, e^2 + x)` doubles the tree at each call (its shared
+    // subtrees count every time, as every later walk visits them), and
+    // without this the walks took minutes by the thirtieth.
+    let limit = crate::budget::limits().nodes;
     let checked = |e: Expr| -> EvalResult<Expr> {
+        if !e.size_within(limit) {
+            return Err(cas::CasError::TooManyNodes {
+                what: "the result of subs",
+                limit,
+            }
+            .into());
+        }
         cas::check(&e)?;
         Ok(e)
     };
