@@ -33,7 +33,7 @@ pub fn render(error: &dyn Report, src: &str, file: &str) -> String {
     let (text, col) = window(text, col);
     out.push_str(&format!("{:gutter$}--> {file}:{line}:{col}\n", ""));
     out.push_str(&format!("{:gutter$} |\n", ""));
-    out.push_str(&format!("{line} | {}\n", text.replace('\t', " ")));
+    out.push_str(&format!("{line} | {}\n", printable(&text)));
     let (end_line, end_col) = lines.line_col(end);
     let width = if end_line == line {
         end_col.saturating_sub(col).max(1)
@@ -47,6 +47,20 @@ pub fn render(error: &dyn Report, src: &str, file: &str) -> String {
         "^".repeat(width.min(text.chars().count().saturating_sub(col - 1).max(1)))
     ));
     out
+}
+
+/// A source line as it can be shown, one character for one: a tab as a
+/// space, other control characters (a NUL) as their pictures (U+2400…),
+/// so the caret stays under its column and the output stays text.
+fn printable(text: &str) -> String {
+    text.chars()
+        .map(|c| match c {
+            '\t' => ' ',
+            c if u32::from(c) < 0x20 => char::from_u32(0x2400 + u32::from(c)).unwrap_or('?'),
+            '\u{7f}' => '\u{2421}',
+            c => c,
+        })
+        .collect()
 }
 
 /// A window of at most 100 characters of `text` around 1-based column `col`,

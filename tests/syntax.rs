@@ -211,6 +211,48 @@ fn blocks_comments_and_octave_spellings() {
 }
 
 #[test]
+fn an_unclosed_block_comment_runs_to_the_end_of_the_file() {
+    // As in MATLAB: everything after a `%{` line that is never closed is
+    // comment (found by the hostile-input suite: the lines ran as code).
+    for src in [
+        "x = 1\n%{\nnever closed\n",
+        "x = 1\n%{\nnever closed",
+        "x = 1\n%{",
+        "x = 1\n  #{  \n  y = 2\n",
+    ] {
+        let p = parse_program(src).unwrap_or_else(|e| panic!("{src:?}: {}", e.message));
+        assert_eq!(p.body.len(), 1, "{src:?}");
+    }
+    // A closed one ends where it closes.
+    let p = parse_program("%{\nz\n%}\nx = 1\ny = 2\n").expect("parses");
+    assert_eq!(p.body.len(), 2);
+}
+
+#[test]
+fn a_script_past_the_size_limit_is_refused_before_parsing() {
+    // The grammar's parser holds about 160 bytes per byte at its peak: a
+    // 50 MB script aborted in a 5 GiB allocation.
+    let line = "x = 1 + 2;\n";
+    let src = line.repeat((8 << 20) / line.len() + 1);
+    let e = match parse_program(&src) {
+        Err(e) => e,
+        Ok(_) => panic!("parsed {} bytes", src.len()),
+    };
+    assert!(
+        e.message.starts_with(&format!(
+            "the script is {} bytes long; odelab reads scripts of at most 8 MiB",
+            src.len()
+        )),
+        "{}",
+        e.message
+    );
+    assert_eq!(e.span.start as usize, 8 << 20);
+    // At the limit it is read: one long comment of 8 MiB.
+    let src = format!("%{}", "a".repeat((8 << 20) - 1));
+    assert!(parse_program(&src).is_ok_and(|p| p.body.is_empty()));
+}
+
+#[test]
 fn errors_point_where_the_problem_is() {
     check_error("x = (1 + 2", (1, 5), "expected `)` to close `(` at 1:5");
     check_error(

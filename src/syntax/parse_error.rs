@@ -62,10 +62,13 @@ fn describe_found(src: &str, at: usize) -> String {
     match src[at..].chars().next() {
         None => "end of input".to_string(),
         Some('\n') | Some('\r') => "end of line".to_string(),
+        // A control character (a NUL in a script) is named, not echoed:
+        // written raw, it made the error output binary.
+        Some(c) if c.is_control() => format!("control character U+{:04X}", u32::from(c)),
         Some(_) => {
             let word: String = src[at..]
                 .chars()
-                .take_while(|c| !c.is_whitespace())
+                .take_while(|c| !c.is_whitespace() && !c.is_control())
                 .take(12)
                 .collect();
             format!("`{word}`")

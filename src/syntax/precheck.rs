@@ -16,8 +16,27 @@ pub const MAX_NESTING: usize = 256;
 /// Longest run of prefix operators (`- - ~ + x`) accepted.
 pub const MAX_OPERATOR_RUN: usize = 64;
 
-/// Check brackets, quotes and nesting depth of `src`.
+/// Longest source accepted. The grammar's parser holds about 160 bytes
+/// per byte of input at its peak (a 10 MB script took 1.6 GB) and cannot
+/// be stopped part way, so a 50 MB script would end in a failed
+/// allocation; every course script is a few kilobytes.
+pub const MAX_SOURCE_BYTES: usize = 8 << 20;
+
+/// Check the length, brackets, quotes and nesting depth of `src`.
 pub fn check(src: &str) -> Result<(), SyntaxError> {
+    if src.len() > MAX_SOURCE_BYTES {
+        let mut at = MAX_SOURCE_BYTES;
+        while !src.is_char_boundary(at) {
+            at -= 1;
+        }
+        return Err(SyntaxError::new(
+            format!(
+                "the script is {} bytes long; odelab reads scripts of at most 8 MiB (split it into several files)",
+                src.len()
+            ),
+            Span::new(at, at),
+        ));
+    }
     let bytes = src.as_bytes();
     let lines = LineIndex::new(src);
     let mut stack: Vec<(u8, usize)> = Vec::new();
