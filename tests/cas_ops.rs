@@ -166,6 +166,39 @@ fn roots_give_up_their_clean_factors() {
 }
 
 #[test]
+fn perfect_powers_too_large_to_factor_come_out_of_roots() {
+    // Past 200 bits no trial division is tried, but a perfect power is
+    // still seen (found by the hostile-input suite: D2x + 1e-100*x = 0
+    // left sqrt(1/10^100) in its frequency).
+    let id = |v: &Expr| v.clone();
+    let ten = |k: usize| format!("1{}", "0".repeat(k));
+    check(id, "sqrt(10^100)", &ten(50));
+    check(id, "sqrt(1/10^100)", &format!("1/{}", ten(50)));
+    check(id, "(2^300)^(1/3)", &num_pow2(100));
+    check(id, "sqrt(4*10^308)", &format!("2{}", "0".repeat(154)));
+    // Not a perfect square: 10^101 = 10*(10^50)^2 stays whole, as too
+    // large to factor.
+    check(id, "sqrt(10^101)", &format!("sqrt({})", ten(101)));
+}
+
+/// 2^k in decimal.
+fn num_pow2(k: u32) -> String {
+    let mut digits = vec![1u32];
+    for _ in 0..k {
+        let mut carry = 0;
+        for d in digits.iter_mut() {
+            let v = *d * 2 + carry;
+            *d = v % 10;
+            carry = v / 10;
+        }
+        if carry > 0 {
+            digits.push(carry);
+        }
+    }
+    digits.iter().rev().map(|d| d.to_string()).collect()
+}
+
+#[test]
 fn simplify_is_idempotent_on_the_examples() {
     let none = Assumptions::new();
     for text in [

@@ -153,6 +153,77 @@ fn products_of_sines_and_cosines_are_linearised() {
         &["D2y + 9*y = sin(2*t)*sin(t)"],
         "y = C1*cos(3*t) + C2*sin(3*t) - t*sin(3*t)/12 + cos(t)/16",
     );
+    // cos t cos 2t cos 3t = (1 + cos 2t + cos 4t + cos 6t)/4 against
+    // x'' + 4x: 1/16, the resonant t sin(2t)/16, cos(4t)/(4(4 - 16)) and
+    // cos(6t)/(4(4 - 36)).
+    check(
+        &["D2x + 4*x = cos(t)*cos(2*t)*cos(3*t)"],
+        "x = C1*cos(2*t) + C2*sin(2*t) + t*sin(2*t)/16 - cos(4*t)/48 - cos(6*t)/128 + 1/16",
+    );
+}
+
+#[test]
+fn tiny_and_huge_exact_coefficients_keep_their_frequencies() {
+    // Found by the hostile-input suite. 1e-310 is below the smallest
+    // normal float: its conversion gave 0, the roots read 0 twice, and
+    // the answer was C2*t + C1. Its root is 10^-155: x'' + 10^-310 x = 0
+    // has frequency 10^-155.
+    let big = |k: usize| format!("1{}", "0".repeat(k));
+    check(
+        &["D2x + 1e-310*x = 0"],
+        &format!("x = C1*cos(t/{0}) + C2*sin(t/{0})", big(155)),
+    );
+    check(
+        &["D2x + 1e-100*x = 0"],
+        &format!("x = C1*cos(t/{0}) + C2*sin(t/{0})", big(50)),
+    );
+    // 1e308 x'' + x = 0: frequency 10^-154; before, the root's square was
+    // too large to factor and the regime was asked for.
+    check(
+        &["1e308*D2x + x = 0"],
+        &format!("x = C1*cos(t/{0}) + C2*sin(t/{0})", big(154)),
+    );
+}
+
+#[test]
+fn a_long_product_of_cosines_is_linearised_frequency_by_frequency() {
+    // Found by the hostile-input suite: pairing factors and expanding
+    // again doubled the terms each round, and this ran for minutes.
+    // cos(t)·cos(2t)·…·cos(29t) = 2^-29 Σ over signs ε of cos(Σ ε_k k t),
+    // so the coefficient of cos(m t) is 2^-29 times the number of sign
+    // choices summing to ±m, counted here; against x'' + x the resonant
+    // cos(t) part gives c1/2·t·sin(t) and cos(3t) gives c3/(1 - 9).
+    let forcing: Vec<String> = (1..=29).map(|k| format!("cos({k}*t)")).collect();
+    let ode = format!("D2x + x = {}", forcing.join("*"));
+    let mut ways = std::collections::HashMap::from([(0i64, 1u64)]);
+    for k in 1..=29i64 {
+        let mut next = std::collections::HashMap::new();
+        for (sum, n) in ways {
+            *next.entry(sum + k).or_insert(0) += n;
+            *next.entry(sum - k).or_insert(0) += n;
+        }
+        ways = next;
+    }
+    let count = |m: i64| ways.get(&m).copied().unwrap_or(0) + ways.get(&-m).copied().unwrap_or(0);
+    let reduced = |n: u64, d: u64| {
+        let g = gcd(n, d);
+        format!("{}/{}", n / g, d / g)
+    };
+    let resonant = format!("{}*t*sin(t)", reduced(count(1), 1 << 30));
+    let third = format!("{}*cos(3*t)", reduced(count(3), 8 << 29));
+    let answer = solve(&[ode.as_str()]);
+    assert!(
+        answer.contains(&format!(" + {resonant} - {third} - ")),
+        "{answer}"
+    );
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
 }
 
 #[test]
@@ -639,10 +710,12 @@ fn an_equation_without_derivatives_is_not_taken_for_a_condition() {
 #[test]
 fn an_order_beyond_the_polynomial_limit_is_refused_before_any_work() {
     // Found by the dsolve fuzzer: D888888888x made the coefficient table
-    // ask for 21 GB. The characteristic polynomial's degree limit is 1000.
+    // ask for 21 GB. The order limit is 200 (numeric roots of degree 600
+    // were wrong).
     for (ode, order) in [
         ("D888888888x + x = 0", 888_888_888u64),
         ("D1001x + x = 0", 1001),
+        ("D201x + x = 0", 201),
     ] {
         let err = match dsolve_command(&[ode.to_string()], None, false, false) {
             Err((_, err)) => err,
@@ -653,7 +726,7 @@ fn an_order_beyond_the_polynomial_limit_is_refused_before_any_work() {
             "{err}"
         );
         assert!(
-            err.contains("the highest order dsolve handles is 1000"),
+            err.contains("the highest order dsolve handles is 200"),
             "{err}"
         );
     }

@@ -400,6 +400,55 @@ fn bad_problem_files_name_the_line() {
     assert!(e.contains("line 2") && e.contains("solutoin"), "{e}");
     let bad = "id = \"x\"\ntype = \"solution\"\node = \"D2x + 16*x = \"\n";
     assert!(problem::parse(bad).is_err());
+    // The TOML reader's words (serde's `invalid type: string "x",
+    // expected f64`, `missing field`) in the problem file's terms.
+    for (bad, said) in [
+        (
+            format!("{FREE}tolerance = \"x\"\n"),
+            "expected a number, found the string \"x\"",
+        ),
+        (
+            "id = \"x\"\node = \"D2x = 0\"\n".to_string(),
+            "missing key `type`",
+        ),
+        (format!("{FREE}tolernce = 1\n"), "unknown key `tolernce`"),
+    ] {
+        let e = problem::parse(&bad)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains(said), "{bad}: {e}");
+        assert!(!e.contains("f64") && !e.contains("field"), "{e}");
+    }
+}
+
+#[test]
+fn a_problem_whose_ode_cannot_be_solved_is_still_graded_by_substitution() {
+    // Found by the hostile-input suite: D1000x + x = 0 hung the grader
+    // while it solved the ODE for its roots' hints (27 s per thread).
+    // Past dsolve's order limit it is graded by substituting the answer.
+    let p =
+        "id = \"p\"\ntype = \"solution\"\node = \"D1000x + x = 0\"\nconditions = [\"x(0) = 1\"]\n";
+    let v = verdict(p, "1");
+    assert!(!v.correct);
+    assert!(
+        v.feedback.contains("does not satisfy the ODE"),
+        "{}",
+        v.feedback
+    );
+    // A forcing whose product-to-sum form has 436 frequencies.
+    let forcing: Vec<String> = (1..=29).map(|k| format!("cos({k}*t)")).collect();
+    let p = format!(
+        "id = \"p\"\ntype = \"general\"\node = \"D2x + x = {}\"\n",
+        forcing.join("*")
+    );
+    let v = verdict(&p, "C1*cos(t) + C2*sin(t)");
+    assert!(!v.correct);
+    assert!(
+        v.feedback.contains("does not satisfy the ODE"),
+        "{}",
+        v.feedback
+    );
 }
 
 #[test]

@@ -29,8 +29,10 @@ fn brief(e: &Expr) -> String {
 /// Why an algebraic operation refused.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum CasError {
-    /// `1/sym(0)`, `subs(1/x, x, 0)`.
-    #[error("division by zero in {}", to_matlab(.expr))]
+    /// `1/sym(0)`, `subs(1/x, x, 0)`. The expression is the zero to a
+    /// negative power that was found, `0^(-1)`: an internal form, so the
+    /// message does not show it.
+    #[error("division by zero")]
     DivisionByZero {
         /// The expression that divides by zero.
         expr: Expr,

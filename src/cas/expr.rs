@@ -1081,7 +1081,9 @@ fn rational_power(b: &BigRational, e: &BigRational) -> Option<Expr> {
 /// to 10 000 (`None` for numbers too large to factor that way).
 pub(crate) fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
     if n.bits() > 200 {
-        return None;
+        // Too large to factor, but a perfect power is still seen:
+        // sqrt(10^100) is 10^50.
+        return exact_root(n, q).map(|r| (r, BigInt::one()));
     }
     // Machine integers: the same trial division without allocating.
     if let Some(m) = n.to_u64() {
@@ -1109,6 +1111,17 @@ pub(crate) fn extract_root(n: &BigInt, q: u32) -> Option<(BigInt, BigInt)> {
         }
     }
     Some((outside, inside))
+}
+
+/// `n^(1/q)` when `n` is a perfect `q`-th power, for `n` up to the
+/// exponent limit's size (Newton's integer root, then one check).
+fn exact_root(n: &BigInt, q: u32) -> Option<BigInt> {
+    const MOST_BITS: u64 = 100_000;
+    if q == 0 || n.bits() > MOST_BITS || (n.is_negative() && q.is_multiple_of(2)) {
+        return None;
+    }
+    let r = num_integer::Roots::nth_root(n, q);
+    (num_traits::pow::Pow::pow(&r, q) == *n).then_some(r)
 }
 
 /// The trial division's bound: primes up to it are taken out of a root.

@@ -98,6 +98,12 @@ impl Number {
             // of (t - k) factors spent most of its time in conversions).
             return (i128::from(a) * i128::from(d)).cmp(&(i128::from(c) * i128::from(b)));
         }
+        self.cmp_by_key(other)
+    }
+
+    /// The order's definition: the key (value as a float, exactness,
+    /// exact value) compared lexicographically.
+    fn cmp_by_key(&self, other: &Number) -> std::cmp::Ordering {
         self.to_f64()
             .total_cmp(&other.to_f64())
             .then_with(|| self.is_exact().cmp(&other.is_exact()))
@@ -477,15 +483,31 @@ pub fn rational_to_f64(r: &BigRational) -> f64 {
             return n / d;
         }
     }
-    // Huge parts: shift both to about 60 bits first.
-    let shift = r.numer().bits().max(r.denom().bits()).saturating_sub(60) as i64;
-    let n = (r.numer() >> shift.max(0) as usize)
-        .to_f64()
-        .unwrap_or(f64::NAN);
-    let d = (r.denom() >> shift.max(0) as usize)
-        .to_f64()
-        .unwrap_or(f64::NAN);
-    n / d
+    // Huge parts: each shifted to 64 bits, divided, and scaled back by
+    // the difference of the shifts. (Shifting both by the same amount
+    // made 1/10^310 a 0 — its numerator shifted away — and a coefficient
+    // of 1e-310 in an ODE read as zero.)
+    let shift = |x: &BigInt| x.bits().saturating_sub(64);
+    let (sn, sd) = (shift(r.numer()), shift(r.denom()));
+    let n = (r.numer() >> sn as usize).to_f64().unwrap_or(f64::NAN);
+    let d = (r.denom() >> sd as usize).to_f64().unwrap_or(f64::NAN);
+    times_power_of_two(n / d, sn as i64 - sd as i64)
+}
+
+/// `x * 2^e` without overflowing or underflowing on the way (an
+/// exponent past ±1000 is applied in steps).
+fn times_power_of_two(mut x: f64, mut e: i64) -> f64 {
+    const STEP: i32 = 1000;
+    while e > i64::from(STEP) && x.is_finite() && x != 0.0 {
+        x *= 2f64.powi(STEP);
+        e -= i64::from(STEP);
+    }
+    while e < -i64::from(STEP) && x.is_finite() && x != 0.0 {
+        x *= 2f64.powi(-STEP);
+        e += i64::from(STEP);
+    }
+    // |e| ≤ 1000 now (or x is 0 or not finite).
+    x * 2f64.powi(e.clamp(-i64::from(STEP), i64::from(STEP)) as i32)
 }
 
 #[cfg(test)]
@@ -494,17 +516,26 @@ mod tests {
     use std::collections::hash_map::DefaultHasher;
     use std::hash::{Hash, Hasher};
 
-    /// The order by value as a float, then inexact before exact, then by
-    /// exact value: the definition `cmp_canonical`'s shortcut must agree
-    /// with.
-    fn by_definition(a: &Number, b: &Number) -> std::cmp::Ordering {
-        a.to_f64()
-            .total_cmp(&b.to_f64())
-            .then_with(|| a.is_exact().cmp(&b.is_exact()))
-            .then_with(|| match (a.as_rational(), b.as_rational()) {
-                (Some(x), Some(y)) => x.cmp(y),
-                _ => std::cmp::Ordering::Equal,
-            })
+    #[test]
+    fn huge_and_tiny_fractions_convert_to_the_nearest_float() {
+        let ten = |k: usize| num_traits::pow(BigInt::from(10), k);
+        let close = |x: f64, want: f64| (x - want).abs() <= 1e-12 * want.abs();
+        let tiny = |k: usize| rational_to_f64(&BigRational::new(BigInt::one(), ten(k)));
+        // Subnormal, but not zero: 1e-310 and 1e-320 are floats.
+        assert!(close(tiny(310), 1e-310), "{}", tiny(310));
+        assert!((tiny(320) - 1e-320).abs() <= 1e-323, "{}", tiny(320));
+        // Below the smallest subnormal (about 4.9e-324): zero.
+        assert_eq!(tiny(330), 0.0);
+        // Huge parts whose quotient is ordinary: 10^400/(3·10^399).
+        let r = BigRational::new(ten(400), ten(399) * 3);
+        assert!(close(rational_to_f64(&r), 10.0 / 3.0));
+        // Past the largest float: infinite, with its sign.
+        let r = BigRational::new(-ten(310), BigInt::from(7));
+        assert_eq!(rational_to_f64(&r), f64::NEG_INFINITY);
+        // 2^-1070 is scaled in two steps and is exact: the subnormal with
+        // mantissa bit 4 (2^(4 - 1074)).
+        let r = BigRational::new(BigInt::one(), num_traits::pow(BigInt::from(2), 1070));
+        assert_eq!(rational_to_f64(&r), f64::from_bits(1 << 4));
     }
 
     #[test]
@@ -530,7 +561,7 @@ mod tests {
         }
         for a in &numbers {
             for b in &numbers {
-                assert_eq!(a.cmp_canonical(b), by_definition(a, b), "{a:?} vs {b:?}");
+                assert_eq!(a.cmp_canonical(b), a.cmp_by_key(b), "{a:?} vs {b:?}");
             }
         }
         // By hand: 1/3 (exact) sorts after its float, and -7 before -1/6.

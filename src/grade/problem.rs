@@ -191,10 +191,56 @@ fn err(text: &str, key: &str, message: String) -> ProblemError {
     }
 }
 
+/// The TOML reader's message in the problem file's terms: serde's
+/// `invalid type: string "x", expected f64` becomes `expected a number,
+/// found the string "x"`, and fields are keys.
+fn plain_toml_message(message: &str) -> String {
+    let kind = |k: &str| -> String {
+        match k.trim() {
+            "f64" | "f32" => "a number".into(),
+            "u8" | "u16" | "u32" | "u64" | "usize" | "i8" | "i16" | "i32" | "i64" | "isize" => {
+                "a whole number".into()
+            }
+            "a sequence" => "a list [..]".into(),
+            "a map" => "a table".into(),
+            "a boolean" => "true or false".into(),
+            other => match other.strip_prefix("string ") {
+                Some(s) => format!("the string {s}"),
+                None => other.strip_prefix("integer ").map_or_else(
+                    || {
+                        other
+                            .strip_prefix("floating point ")
+                            .map_or(other.to_string(), |x| format!("the number {x}"))
+                    },
+                    |n| format!("the number {n}"),
+                ),
+            },
+        }
+    };
+    if let Some(rest) = message.strip_prefix("invalid type: ") {
+        if let Some((found, expected)) = rest.split_once(", expected ") {
+            return format!("expected {}, found {}", kind(expected), kind(found));
+        }
+    }
+    if let Some(rest) = message.strip_prefix("missing field ") {
+        return format!("missing key {}", rest.trim());
+    }
+    if let Some(rest) = message.strip_prefix("unknown field ") {
+        return format!(
+            "unknown key {}",
+            rest.replace("expected one of", "the keys are")
+        );
+    }
+    if message.contains("recursion limit exceeded") {
+        return "nested too deeply".into();
+    }
+    message.to_string()
+}
+
 /// Read and prepare a problem from the text of a `PROBLEM.toml`.
 pub fn parse(text: &str) -> Result<Problem, ProblemError> {
     let raw: Raw = toml::from_str(text).map_err(|e| ProblemError {
-        message: e.message().to_string(),
+        message: plain_toml_message(e.message()),
         line: e
             .span()
             .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1),
@@ -472,6 +518,10 @@ fn read_condition(residual: &Expr, unknown: &str, text: String) -> Option<Condit
     })
 }
 
+/// The longest a problem's ODE may take to solve for its characteristic
+/// roots (the problem is read once per grading thread).
+const ROOTS_WALL: std::time::Duration = std::time::Duration::from_secs(5);
+
 fn prepare_ode(residual: Expr, unknown: &str, var: &str) -> Ode {
     let linear = ode::linear::extract(&residual, unknown, var).ok();
     let assumptions = Assumptions::new();
@@ -491,7 +541,11 @@ fn prepare_ode(residual: Expr, unknown: &str, var: &str) -> Ode {
                 var: var.to_string(),
                 conditions: Vec::new(),
             };
-            ode::dsolve(&problem, &assumptions).ok().map(|s| (s, l))
+            // Only for the roots' hints: a problem whose ODE takes longer
+            // than this to solve is graded without them.
+            let limits = crate::budget::Limits::GENEROUS.with_wall(ROOTS_WALL);
+            let (solved, _) = crate::budget::within(limits, || ode::dsolve(&problem, &assumptions));
+            solved.ok().map(|s| (s, l))
         })
         .map(|(s, _)| {
             s.roots

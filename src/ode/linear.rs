@@ -9,6 +9,14 @@ use crate::cas::{self, Expr, Node};
 
 use super::error::{OdeError, OdeResult};
 
+/// The highest derivative order read. The characteristic polynomial's
+/// numeric roots stop converging well before its degree limit
+/// (`cas::poly::MAX_DEGREE`): order 600 gave wrong roots (caught by the
+/// check by substitution, after 9 s) and order 1000 took 27 s. Order 200
+/// takes a quarter of a second, the same limit as a transfer function's
+/// (`analysis::lti::MAX_ORDER`).
+pub const MAX_ORDER: usize = 200;
+
 /// `Σ coeffs[k] * x^(k) = forcing`, in the unknown `x` of `var`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearOde {
@@ -199,15 +207,12 @@ pub fn extract_many(
                     });
                 }
                 let k = k as usize;
-                // The characteristic polynomial could not have this
-                // degree anyway; refused before `coeffs` grows to k
-                // entries (D888888888x asked for 21 GB: found by the
-                // dsolve fuzzer).
-                if k > cas::poly::MAX_DEGREE {
+                // Refused before `coeffs` grows to k entries (D888888888x
+                // asked for 21 GB: found by the dsolve fuzzer).
+                if k > MAX_ORDER {
                     return Err(OdeError::NotAnOde(format!(
-                        "derivative of order {k} in {}: the highest order dsolve handles is {}",
+                        "derivative of order {k} in {}: the highest order dsolve handles is {MAX_ORDER}",
                         cas::to_matlab(t),
-                        cas::poly::MAX_DEGREE
                     )));
                 }
                 if coeffs[i].len() <= k {

@@ -211,7 +211,13 @@ pub fn legacy_derivative(word: &str) -> Option<(u32, &str)> {
     if !name.chars().next().is_some_and(is_name_start) {
         return None;
     }
-    let order = if digits == 0 { 1 } else { order.parse().ok()? };
+    // Digits only, so parsing fails only past u32::MAX: such an order is
+    // still a derivative (refused later for its order), not a name.
+    let order = if digits == 0 {
+        1
+    } else {
+        order.parse().unwrap_or(u32::MAX)
+    };
     if order == 0 {
         return None;
     }
