@@ -237,13 +237,20 @@ fn scripts(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
     for p in paths {
         if p.is_dir() {
             let mut found: Vec<PathBuf> = std::fs::read_dir(p)
-                .map_err(|e| format!("cannot read directory {}: {e}", p.display()))?
+                .map_err(|e| {
+                    format!(
+                        "cannot read directory {}: {}",
+                        p.display(),
+                        odelab::os::describe(&e)
+                    )
+                })?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|f| f.extension().is_some_and(|x| x == "m"))
                 .collect();
             found.sort();
             out.extend(found);
-        } else if p.is_file() {
+        } else if p.exists() {
+            // A file, or a device such as /dev/stdin.
             out.push(p.clone());
         } else {
             return Err(format!("no such file or directory: {}", p.display()));
@@ -259,7 +266,13 @@ fn write_figures(interp: &Interp, lesson: &Path, out: &Path) -> Result<usize, St
     if figures.iter().all(|f| f.is_blank()) {
         return Ok(0);
     }
-    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    std::fs::create_dir_all(out).map_err(|e| {
+        format!(
+            "cannot create {}: {}",
+            out.display(),
+            odelab::os::describe(&e)
+        )
+    })?;
     let stem = lesson
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -379,6 +392,31 @@ fn crosscheck_table(rows: &[CheckRow]) -> (String, usize) {
     (out, failures)
 }
 
+/// A script's text; the error says where a file stops being UTF-8 text
+/// (line and column of the first byte that is not).
+fn read_script(file: &Path) -> Result<String, String> {
+    let bytes =
+        std::fs::read(file).map_err(|e| format!("cannot read: {}", odelab::os::describe(&e)))?;
+    String::from_utf8(bytes).map_err(|e| {
+        let bytes = e.as_bytes();
+        let at = e.utf8_error().valid_up_to();
+        let before = &bytes[..at];
+        let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+        let line_start = before
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |k| k + 1);
+        let column = String::from_utf8_lossy(&before[line_start..])
+            .chars()
+            .count()
+            + 1;
+        format!(
+            "not UTF-8 text: byte 0x{:02x} at {line}:{column} (save the file as UTF-8)",
+            bytes[at]
+        )
+    })
+}
+
 fn run_paths(paths: &[PathBuf], out: &Path) -> u8 {
     let files = match scripts(paths) {
         Ok(f) => f,
@@ -392,10 +430,10 @@ fn run_paths(paths: &[PathBuf], out: &Path) -> u8 {
     let mut checks = Vec::new();
     for file in &files {
         let name = file.display().to_string();
-        let src = match std::fs::read_to_string(file) {
+        let src = match read_script(file) {
             Ok(s) => s,
             Err(e) => {
-                eprintln!("odelab: cannot read {name}: {e}");
+                eprintln!("odelab: {name}: {e}");
                 failed.push(name);
                 continue;
             }
@@ -463,7 +501,11 @@ fn grade(problem: &Path, answers: &Path, json: bool, jobs: Option<usize>) -> u8 
             }
         },
         Err(e) => {
-            eprintln!("odelab grade: {}: {e}", problem.display());
+            eprintln!(
+                "odelab grade: {}: {}",
+                problem.display(),
+                odelab::os::describe(&e)
+            );
             return EXIT_FAILED;
         }
     };
@@ -479,7 +521,11 @@ fn grade(problem: &Path, answers: &Path, json: bool, jobs: Option<usize>) -> u8 
     let csv = match csv {
         Ok(b) => b,
         Err(e) => {
-            eprintln!("odelab grade: {}: {e}", answers.display());
+            eprintln!(
+                "odelab grade: {}: {}",
+                answers.display(),
+                odelab::os::describe(&e)
+            );
             return EXIT_FAILED;
         }
     };

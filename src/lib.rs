@@ -10,6 +10,7 @@
 //! ```
 //!
 //! Layers (each uses only those before it):
+//! - [`os`]: plain wording for the operating system's errors.
 //! - [`budget`]: resource limits per mode and their thread-local counters,
 //!   used by the algebra, the interpreter and the grader alike.
 //! - [`syntax`]: text → spanned AST. Architecture invariant: pest's types
@@ -45,6 +46,7 @@ pub mod grade;
 pub mod lang;
 pub mod numeric;
 pub mod ode;
+pub mod os;
 pub mod plot;
 pub mod session;
 pub mod syntax;

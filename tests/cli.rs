@@ -49,6 +49,46 @@ fn run_error_exits_1_with_caret() {
 }
 
 #[test]
+fn operating_system_errors_are_worded_plainly() {
+    // Found by the hostile-input suite: Rust's `stream did not contain
+    // valid UTF-8` and `(os error 2)` reached the user.
+    let dir = std::env::temp_dir().join(format!("odelab-cli-os-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary directory");
+    let bad = dir.join("latin1.m");
+    std::fs::write(&bad, b"x = 1;\ny = \xff + 2\n").expect("written");
+    let (code, _, err) = odelab(&["run", bad.to_str().unwrap_or_default()], "");
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("latin1.m: not UTF-8 text: byte 0xff at 2:5"),
+        "{err}"
+    );
+    let (code, _, err) = odelab(
+        &["-e", "plot(1:3); saveas(gcf, '/nonexistent-dir/x.png')"],
+        "",
+    );
+    assert_eq!(code, 1);
+    assert!(err.contains("no such file or directory"), "{err}");
+    assert!(!err.contains("os error") && !err.contains("UTF-8"), "{err}");
+    // A device is read like a file: /dev/null is an empty script.
+    let (code, _, err) = odelab(&["run", "/dev/null"], "");
+    assert_eq!((code, err.as_str()), (0, ""));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_control_character_in_a_script_is_named_not_echoed() {
+    let (code, _, err) = odelab(&[], "x = 1;\0y = 2\n");
+    assert_eq!(code, 1);
+    assert!(err.contains("unexpected control character U+0000"), "{err}");
+    // The snippet shows its picture, one column wide, under the caret.
+    assert!(
+        err.contains("1 | x = 1;\u{2400}y = 2\n  |       ^"),
+        "{err}"
+    );
+    assert!(!err.contains('\0'), "{err:?}");
+}
+
+#[test]
 fn malformed_input_is_an_error_not_a_crash() {
     for src in [
         "[1 2",

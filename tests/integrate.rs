@@ -333,6 +333,15 @@ fn bad_calls_give_clear_errors() {
         "ode45(@(t,y) -y, [0 1], 1, odeset('RelTol', 0))",
         "RelTol must be a positive scalar",
     );
+    // MATLAB takes |MaxStep| and refuses zero; NaN is refused too.
+    for h in ["0", "NaN"] {
+        for name in ["MaxStep", "InitialStep"] {
+            check_error(
+                &format!("ode45(@(t,y) -y, [0 1], 1, odeset('{name}', {h}))"),
+                &format!("{name} must be greater than zero"),
+            );
+        }
+    }
     check_error(
         "ode45(@(t,y) -y, [0 1], 1, odeset('Mass', eye(2)))",
         "mass matrix must be 1-by-1",

@@ -159,6 +159,22 @@ fn general_real_eigenvalues_sorted() {
     );
 }
 
+/// `e = eig(A)` skips the eigenvectors (ten times the work for a large
+/// A): the values and their order must be those of `[V, D] = eig(A)`.
+#[test]
+fn eigenvalues_alone_are_those_of_the_full_decomposition() {
+    let got = numbers(
+        "A = [0 1 0; 0 0 1; -6 -11 -6] + [0 0 0; 0 0 0; 0 0 0.5]; A(1, 3) = 2;
+         e = eig(A); [V, D] = eig(A); E = eig(A, 'matrix');
+         fprintf('%.17g\\n', numel(e), max(abs(e - diag(D))), max(max(abs(E - D))));",
+    );
+    assert_eq!(got, vec![3.0, 0.0, 0.0]);
+    // The companion matrix of (λ + 1)(λ² + 4): -1 and ±2i, sorted by
+    // real part, the pair's positive imaginary part first.
+    let got = numbers("e = eig([0 1 0; 0 0 1; -4 -4 -1]); fprintf('%.17g\\n', real(e), imag(e));");
+    assert_close(&got, &[-1.0, 0.0, 0.0, 0.0, 2.0, -2.0], 1e-13);
+}
+
 /// Hermitian input: real eigenvalues ascending. By hand
 /// [2 i; −i 2] has λ = 1, 3.
 #[test]

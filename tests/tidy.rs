@@ -61,7 +61,7 @@ fn no_mod_rs() {
 /// Grading depends only on syntax, cas and ode (DESIGN.md), so it sits
 /// below the language, whose `grade` builtin calls it.
 const LAYERS: &[&str] = &[
-    "budget", "syntax", "diag", "cas", "ode", "numeric", "analysis", "plot", "grade", "lang",
+    "os", "budget", "syntax", "diag", "cas", "ode", "numeric", "analysis", "plot", "grade", "lang",
     "session",
 ];
 

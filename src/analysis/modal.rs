@@ -323,6 +323,17 @@ pub fn eig(a: &DMatrix<f64>) -> Result<Decomposition, ModalError> {
     })
 }
 
+/// `e = eig(A)`: the eigenvalues of [`eig`], in its order, without
+/// computing the vectors.
+pub fn eig_values(a: &DMatrix<f64>) -> Result<Vec<Complex64>, ModalError> {
+    validate(a, "A", true)?;
+    if a == &a.transpose() {
+        return Ok(eig(a)?.values);
+    }
+    let values = vectors::general_values(a).ok_or(ModalError::NoConvergence)?;
+    Ok(sorted_values(values))
+}
+
 /// Options of [`eig_pair`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct PairOptions {
@@ -451,17 +462,29 @@ fn sorted(
     values: Vec<Complex64>,
     vectors: DMatrix<Complex64>,
 ) -> (Vec<Complex64>, DMatrix<Complex64>) {
-    let mut order: Vec<usize> = (0..values.len()).collect();
-    order.sort_by(|&p, &q| {
-        let (a, b) = (values[p], values[q]);
-        a.re.total_cmp(&b.re).then(b.im.total_cmp(&a.im))
-    });
+    let order = sorting_order(&values);
     let n = vectors.nrows();
     let mut v = DMatrix::<Complex64>::zeros(n, order.len());
     for (j, &k) in order.iter().enumerate() {
         v.set_column(j, &vectors.column(k));
     }
     (order.iter().map(|&k| values[k]).collect(), v)
+}
+
+/// The eigenvalues in [`sorted`]'s order.
+fn sorted_values(values: Vec<Complex64>) -> Vec<Complex64> {
+    sorting_order(&values).iter().map(|&k| values[k]).collect()
+}
+
+/// By real part, then imaginary part descending (a conjugate pair
+/// adjacent, positive imaginary part first); stable.
+fn sorting_order(values: &[Complex64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..values.len()).collect();
+    order.sort_by(|&p, &q| {
+        let (a, b) = (values[p], values[q]);
+        a.re.total_cmp(&b.re).then(b.im.total_cmp(&a.im))
+    });
+    order
 }
 
 /// The result of [`modal`].

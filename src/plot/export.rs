@@ -73,7 +73,7 @@ fn with_extension(path: &Path, format: Format) -> PathBuf {
 pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), PlotError> {
     let failed = |e: std::io::Error| PlotError::Write {
         path: path.display().to_string(),
-        message: e.to_string(),
+        message: crate::os::describe(&e),
     };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),

@@ -71,14 +71,18 @@ fn diagonal(values: &[Complex64]) -> Value {
 
 /// `eig`'s outputs: the eigenvalues as a column (`'vector'`) or a
 /// diagonal matrix (`'matrix'`), and the vectors.
+/// Eigenvalues as `eig` returns them: a column, or (`'matrix'`, or as
+/// the second output) a diagonal matrix.
+fn eigenvalues(values: &[Complex64], as_vector: bool) -> Value {
+    if as_vector {
+        column(values)
+    } else {
+        diagonal(values)
+    }
+}
+
 fn outputs(d: &Decomposition, nargout: usize, vector_form: Option<bool>) -> Outputs {
-    let values = |as_vector: bool| {
-        if as_vector {
-            column(&d.values)
-        } else {
-            diagonal(&d.values)
-        }
-    };
+    let values = |as_vector: bool| eigenvalues(&d.values, as_vector);
     if nargout < 2 {
         return Outputs::One(values(vector_form.unwrap_or(true)));
     }
@@ -118,6 +122,15 @@ fn eig(ctx: &mut Ctx, args: &[Value], nargout: usize) -> EvalResult<Outputs> {
             }
             if !super::linalg::all_finite(&arr) {
                 return Err(invalid("eig: input must not contain NaN or Inf"));
+            }
+            if nargout < 2 && !arr.is_complex() {
+                let values =
+                    modal::eig_values(&to_rmat(&arr)).map_err(|e| modal_error("eig", e))?;
+                // Without the vectors: ten times faster for a large A.
+                return Ok(Outputs::One(eigenvalues(
+                    &values,
+                    vector_form.unwrap_or(true),
+                )));
             }
             let d = if arr.is_complex() {
                 complex_eig(&to_cmat(&arr))?

@@ -262,11 +262,18 @@ pub(in super::super) fn read(caller: &str, given: Option<&Struct>) -> EvalResult
                     .to_f64_vec(name)
                     .map_err(|_| bad(name, "a real scalar or vector"))?;
             }
-            "MaxStep" => {
-                o.max_step = Some(v.to_f64(name).map_err(|_| bad(name, "a real scalar"))?);
-            }
-            "InitialStep" => {
-                o.initial_step = Some(v.to_f64(name).map_err(|_| bad(name, "a real scalar"))?);
+            // MATLAB's odearguments takes |h| and refuses 0 ("MaxStep must
+            // be greater than zero."); NaN too here.
+            "MaxStep" | "InitialStep" => {
+                let h = v.to_f64(name).map_err(|_| bad(name, "a real scalar"))?;
+                if h == 0.0 || h.is_nan() {
+                    return Err(bad(name, "greater than zero"));
+                }
+                if name == "MaxStep" {
+                    o.max_step = Some(h);
+                } else {
+                    o.initial_step = Some(h);
+                }
             }
             "Refine" => {
                 o.refine = Some(
