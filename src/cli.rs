@@ -137,11 +137,21 @@ pub fn main() -> u8 {
             if std::io::stdin().is_terminal() {
                 crate::repl::run(limits)
             } else {
-                let mut src = String::new();
-                if std::io::stdin().read_to_string(&mut src).is_err() {
+                let src = match read_at_most(std::io::stdin(), odelab::syntax::MAX_SOURCE_BYTES) {
+                    Ok(Some(bytes)) => String::from_utf8(bytes),
+                    Ok(None) => {
+                        eprintln!("odelab: standard input is longer than 8 MiB; odelab reads scripts of at most 8 MiB");
+                        return EXIT_USAGE;
+                    }
+                    Err(e) => {
+                        eprintln!("odelab: standard input: {}", odelab::os::describe(&e));
+                        return EXIT_USAGE;
+                    }
+                };
+                let Ok(src) = src else {
                     eprintln!("odelab: standard input is not valid UTF-8 text");
                     return EXIT_USAGE;
-                }
+                };
                 run_text(&src, "<stdin>")
             }
         }
@@ -392,11 +402,27 @@ fn crosscheck_table(rows: &[CheckRow]) -> (String, usize) {
     (out, failures)
 }
 
+/// All of `input` if it has at most `limit` bytes, `None` if it has more
+/// (reading stops one byte past: a device such as /dev/zero never ends).
+fn read_at_most(input: impl Read, limit: usize) -> std::io::Result<Option<Vec<u8>>> {
+    let mut bytes = Vec::new();
+    input.take(limit as u64 + 1).read_to_end(&mut bytes)?;
+    Ok((bytes.len() <= limit).then_some(bytes))
+}
+
+/// Largest answers file `odelab grade` reads: 10 000 answers at the
+/// grader's 20 000 characters each, and room to spare.
+const MAX_ANSWERS_BYTES: usize = 1 << 30;
+
 /// A script's text; the error says where a file stops being UTF-8 text
 /// (line and column of the first byte that is not).
 fn read_script(file: &Path) -> Result<String, String> {
-    let bytes =
-        std::fs::read(file).map_err(|e| format!("cannot read: {}", odelab::os::describe(&e)))?;
+    // At most one byte past the parser's limit: a device such as
+    // /dev/zero never ends.
+    let bytes = std::fs::File::open(file)
+        .and_then(|f| read_at_most(f, odelab::syntax::MAX_SOURCE_BYTES))
+        .map_err(|e| format!("cannot read: {}", odelab::os::describe(&e)))?
+        .ok_or("longer than 8 MiB; odelab reads scripts of at most 8 MiB (split it into several files)")?;
     String::from_utf8(bytes).map_err(|e| {
         let bytes = e.as_bytes();
         let at = e.utf8_error().valid_up_to();
@@ -492,14 +518,20 @@ fn run_paths(paths: &[PathBuf], out: &Path) -> u8 {
 /// problem file or the CSV cannot be used (the message names the line).
 fn grade(problem: &Path, answers: &Path, json: bool, jobs: Option<usize>) -> u8 {
     use odelab::grade::batch;
-    let problem_text = match std::fs::read(problem) {
-        Ok(b) => match String::from_utf8(b) {
+    let problem_text = match std::fs::File::open(problem)
+        .and_then(|f| read_at_most(f, odelab::syntax::MAX_SOURCE_BYTES))
+    {
+        Ok(Some(b)) => match String::from_utf8(b) {
             Ok(t) => t,
             Err(_) => {
                 eprintln!("odelab grade: {}: not UTF-8 text", problem.display());
                 return EXIT_FAILED;
             }
         },
+        Ok(None) => {
+            eprintln!("odelab grade: {}: longer than 8 MiB", problem.display());
+            return EXIT_FAILED;
+        }
         Err(e) => {
             eprintln!(
                 "odelab grade: {}: {}",
@@ -510,16 +542,16 @@ fn grade(problem: &Path, answers: &Path, json: bool, jobs: Option<usize>) -> u8 
         }
     };
     let csv = if answers == Path::new("-") {
-        let mut b = Vec::new();
-        match std::io::stdin().read_to_end(&mut b) {
-            Ok(_) => Ok(b),
-            Err(e) => Err(e),
-        }
+        read_at_most(std::io::stdin(), MAX_ANSWERS_BYTES)
     } else {
-        std::fs::read(answers)
+        std::fs::File::open(answers).and_then(|f| read_at_most(f, MAX_ANSWERS_BYTES))
     };
     let csv = match csv {
-        Ok(b) => b,
+        Ok(Some(b)) => b,
+        Ok(None) => {
+            eprintln!("odelab grade: {}: longer than 1 GiB", answers.display());
+            return EXIT_FAILED;
+        }
         Err(e) => {
             eprintln!(
                 "odelab grade: {}: {}",

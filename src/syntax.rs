@@ -11,6 +11,7 @@ pub mod lenient;
 mod parse_error;
 mod parser;
 mod precheck;
+pub use precheck::MAX_SOURCE_BYTES;
 pub mod pretty;
 mod span;
 

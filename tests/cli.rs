@@ -69,9 +69,13 @@ fn operating_system_errors_are_worded_plainly() {
     assert_eq!(code, 1);
     assert!(err.contains("no such file or directory"), "{err}");
     assert!(!err.contains("os error") && !err.contains("UTF-8"), "{err}");
-    // A device is read like a file: /dev/null is an empty script.
+    // A device is read like a file: /dev/null is an empty script, and
+    // /dev/zero is refused one byte past 8 MiB instead of read for ever.
     let (code, _, err) = odelab(&["run", "/dev/null"], "");
     assert_eq!((code, err.as_str()), (0, ""));
+    let (code, _, err) = odelab(&["run", "/dev/zero"], "");
+    assert_eq!(code, 1);
+    assert!(err.contains("/dev/zero: longer than 8 MiB"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
