@@ -204,17 +204,14 @@ fn plain_toml_message(message: &str) -> String {
             "a sequence" => "a list [..]".into(),
             "a map" => "a table".into(),
             "a boolean" => "true or false".into(),
-            other => match other.strip_prefix("string ") {
-                Some(s) => format!("the string {s}"),
-                None => other.strip_prefix("integer ").map_or_else(
-                    || {
-                        other
-                            .strip_prefix("floating point ")
-                            .map_or(other.to_string(), |x| format!("the number {x}"))
-                    },
-                    |n| format!("the number {n}"),
-                ),
-            },
+            other => [
+                ("string ", "the string "),
+                ("integer ", "the number "),
+                ("floating point ", "the number "),
+            ]
+            .iter()
+            .find_map(|(serde, ours)| other.strip_prefix(serde).map(|v| format!("{ours}{v}")))
+            .unwrap_or_else(|| other.to_string()),
         }
     };
     if let Some(rest) = message.strip_prefix("invalid type: ") {
